@@ -1,0 +1,47 @@
+# Glyphsmith: `make run` opens the editor on the bundled sample font, `make test` runs the whole suite.
+# Both create .venv when it is missing and install the project with its dependencies.
+PY ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+# Debian packages: Qt's xcb platform plugin needs the xcb-* libraries for a real window; Xvfb runs the
+# window test; DejaVu and TeX Gyre are the real fonts of the round-trip tests; potrace is the tracing peer.
+DEBS := libxcb-cursor0 libxcb-icccm4 libxcb-keysyms1 libxcb-image0 libxcb-render-util0 libxcb-xinerama0 \
+        libxcb-xkb1 libxkbcommon-x11-0 libegl1 libgl1 libfontconfig1 xvfb xauth fonts-dejavu-core fonts-texgyre potrace
+
+.PHONY: run test lint bench deps venv clean
+
+$(STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PY) -m venv $(VENV)
+	$(BIN)/pip install -q --upgrade pip
+	$(BIN)/pip install -q -e '.[dev]'
+	touch $(STAMP)
+
+venv: $(STAMP)
+
+deps:
+	@missing=$$(for p in $(DEBS); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	    echo "installing Debian packages: $$missing"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing >/dev/null; \
+	  elif command -v apt-get >/dev/null; then \
+	    echo "missing Debian packages (run as root): sudo apt-get install $$missing"; \
+	  fi; \
+	fi
+
+run: deps $(STAMP)
+	$(BIN)/glyphsmith resources/Sample.ufo
+
+test: deps $(STAMP)
+	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q -p no:cacheprovider
+
+lint: $(STAMP)
+	$(BIN)/ruff check .
+
+bench: $(STAMP)
+	$(BIN)/pip install -q -e '.[dev,bench]'
+	for f in bench/bench_*.py; do echo "== $$f"; $(BIN)/python $$f || exit 1; done
+
+clean:
+	rm -rf $(VENV) build *.egg-info

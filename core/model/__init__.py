@@ -1,0 +1,20 @@
+"""The glyph model: plain data for what the designer means; all geometry is derived elsewhere."""
+
+from core.model.contour import Contour, Node, NodeType, Segment, SegmentKind
+from core.model.font import Font, FontInfo
+from core.model.glyph import Anchor, Component, Glyph, Guideline, ImageRef
+
+__all__ = [
+    "Anchor",
+    "Component",
+    "Contour",
+    "Font",
+    "FontInfo",
+    "Glyph",
+    "Guideline",
+    "ImageRef",
+    "Node",
+    "NodeType",
+    "Segment",
+    "SegmentKind",
+]

@@ -1,0 +1,132 @@
+"""Contours: on-curve nodes in order, and the segment that leaves each node.
+
+A closed contour of n nodes has n segments (segment i runs from node i to node i+1 mod n);
+an open one has n-1. A segment stores only design data: its kind, its free off-curve handles and
+its shape parameters (e.g. ``{"v": 3.0, "w": 3.0}`` for a rational cubic, ``{"weight": w}`` for a
+conic). Handles that a spline scheme derives (tangents it estimates) are not stored; the scheme
+in ``core.splines`` turns a contour into curve segments of ``core.geometry``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from enum import StrEnum
+
+Point = tuple[float, float]
+
+
+class NodeType(StrEnum):
+    """Continuity promised at a node: none, tangent (G1) or curvature (G2)."""
+
+    CORNER = "corner"
+    SMOOTH = "smooth"
+    G2 = "g2"
+
+
+class SegmentKind(StrEnum):
+    """Kinds of segment between two nodes. Open to more (A-splines)."""
+
+    LINE = "line"
+    CUBIC = "cubic"
+    QUADRATIC = "quadratic"
+    CONIC = "conic"
+    RATIONAL_CUBIC = "rational_cubic"
+
+
+@dataclass(slots=True)
+class Node:
+    """An on-curve point."""
+
+    x: float
+    y: float
+    type: NodeType = NodeType.CORNER
+
+    @property
+    def pos(self) -> Point:
+        return (self.x, self.y)
+
+    def copy(self) -> Node:
+        return Node(self.x, self.y, self.type)
+
+
+@dataclass(slots=True)
+class Segment:
+    """The piece of contour leaving a node: kind, free handles (off-curve points) and shape parameters.
+
+    ``handles`` holds off-curve points in order: two for a cubic, one or more for a quadratic
+    (TrueType implied on-curve points between them), the apex for a conic, and for a rational
+    cubic either none (tangents come from the contour's scheme) or two (tangents set by hand).
+    """
+
+    kind: SegmentKind = SegmentKind.LINE
+    handles: list[Point] = field(default_factory=list)
+    params: dict[str, float] = field(default_factory=dict)
+
+    def copy(self) -> Segment:
+        return Segment(self.kind, list(self.handles), dict(self.params))
+
+
+@dataclass(slots=True)
+class Contour:
+    """Nodes in order, one segment after each node (none after the last node of an open contour).
+
+    ``params`` holds the contour's scheme settings for rational cubic runs, e.g.
+    ``{"continuity": "c2", "tangents": "bessel"}``; empty means the scheme's defaults.
+    """
+
+    nodes: list[Node] = field(default_factory=list)
+    segments: list[Segment] = field(default_factory=list)
+    closed: bool = True
+    params: dict[str, str] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        self.validate()
+
+    def validate(self) -> None:
+        """Raise ValueError unless the contour is well formed (counts match, coordinates finite)."""
+        n = len(self.nodes)
+        expected = n if self.closed else max(n - 1, 0)
+        if len(self.segments) != expected:
+            raise ValueError(
+                f"contour with {n} nodes ({'closed' if self.closed else 'open'}) needs {expected} "
+                f"segments, has {len(self.segments)}"
+            )
+        for node in self.nodes:
+            if not (math.isfinite(node.x) and math.isfinite(node.y)):
+                raise ValueError(f"node at ({node.x}, {node.y}) is not finite")
+        for seg in self.segments:
+            for hx, hy in seg.handles:
+                if not (math.isfinite(hx) and math.isfinite(hy)):
+                    raise ValueError(f"handle at ({hx}, {hy}) is not finite")
+            for key, value in seg.params.items():
+                if isinstance(value, float) and not math.isfinite(value):
+                    raise ValueError(f"segment parameter {key}={value} is not finite")
+
+    def segment_ends(self, i: int) -> tuple[Node, Node]:
+        """The nodes at the start and end of segment i."""
+        return self.nodes[i], self.nodes[(i + 1) % len(self.nodes)]
+
+    def copy(self) -> Contour:
+        return Contour(
+            [n.copy() for n in self.nodes], [s.copy() for s in self.segments], self.closed, dict(self.params)
+        )
+
+    def reversed(self) -> Contour:
+        """The same outline drawn the other way round (handles reversed; rational cubic v and w swapped)."""
+        n = len(self.nodes)
+        if n == 0:
+            return self.copy()
+        if self.closed:
+            nodes = [self.nodes[0].copy()] + [self.nodes[i].copy() for i in range(n - 1, 0, -1)]
+            segs = [self.segments[(n - 1 - k) % n] for k in range(n)]
+        else:
+            nodes = [nd.copy() for nd in reversed(self.nodes)]
+            segs = list(reversed(self.segments))
+        out = []
+        for s in segs:
+            params = dict(s.params)
+            if "v" in params or "w" in params:
+                params["v"], params["w"] = s.params.get("w", 3.0), s.params.get("v", 3.0)
+            out.append(Segment(s.kind, list(reversed(s.handles)), params))
+        return Contour(nodes, out, self.closed, dict(self.params))

@@ -1,0 +1,63 @@
+"""Fonts: info, glyphs in glyph order, kerning, groups, features and lib, all kept on a round trip."""
+
+from __future__ import annotations
+
+import copy as _copy
+from dataclasses import dataclass, field
+from typing import Any
+
+from core.model.glyph import Glyph
+
+
+@dataclass(slots=True)
+class FontInfo:
+    """The font-wide names and vertical metrics; every other fontinfo.plist attribute stays in ``extra``."""
+
+    family_name: str = "Untitled"
+    style_name: str = "Regular"
+    version_major: int = 1
+    version_minor: int = 0
+    units_per_em: int = 1000
+    ascender: float = 800.0
+    descender: float = -200.0
+    x_height: float = 500.0
+    cap_height: float = 700.0
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass(slots=True)
+class Font:
+    info: FontInfo = field(default_factory=FontInfo)
+    glyphs: dict[str, Glyph] = field(default_factory=dict)
+    glyph_order: list[str] = field(default_factory=list)
+    kerning: dict[tuple[str, str], float] = field(default_factory=dict)
+    groups: dict[str, list[str]] = field(default_factory=dict)
+    features: str = ""
+    lib: dict[str, Any] = field(default_factory=dict)
+    images: dict[str, bytes] = field(default_factory=dict)
+    data: dict[str, bytes] = field(default_factory=dict)
+
+    def ordered_glyphs(self) -> list[Glyph]:
+        """Glyphs in glyph order, then any not listed there in insertion order."""
+        seen = [n for n in self.glyph_order if n in self.glyphs]
+        rest = [n for n in self.glyphs if n not in set(seen)]
+        return [self.glyphs[n] for n in seen + rest]
+
+    def add_glyph(self, glyph: Glyph) -> None:
+        if glyph.name in self.glyphs:
+            raise ValueError(f"glyph {glyph.name!r} already exists")
+        self.glyphs[glyph.name] = glyph
+        self.glyph_order.append(glyph.name)
+
+    def copy(self) -> Font:
+        return Font(
+            _copy.deepcopy(self.info),
+            {n: g.copy() for n, g in self.glyphs.items()},
+            list(self.glyph_order),
+            dict(self.kerning),
+            {k: list(v) for k, v in self.groups.items()},
+            self.features,
+            _copy.deepcopy(self.lib),
+            dict(self.images),
+            dict(self.data),
+        )

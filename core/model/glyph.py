@@ -1,0 +1,84 @@
+"""Glyphs: contours, components, anchors, guidelines and a background image reference."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from core.model.contour import Contour
+
+Transform = tuple[float, float, float, float, float, float]
+IDENTITY: Transform = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
+
+
+@dataclass(slots=True)
+class Component:
+    base: str
+    transform: Transform = IDENTITY
+
+    def copy(self) -> Component:
+        return Component(self.base, self.transform)
+
+
+@dataclass(slots=True)
+class Anchor:
+    name: str
+    x: float
+    y: float
+
+    def copy(self) -> Anchor:
+        return Anchor(self.name, self.x, self.y)
+
+
+@dataclass(slots=True)
+class Guideline:
+    x: float = 0.0
+    y: float = 0.0
+    angle: float = 0.0
+    name: str | None = None
+
+    def copy(self) -> Guideline:
+        return Guideline(self.x, self.y, self.angle, self.name)
+
+
+@dataclass(slots=True)
+class ImageRef:
+    """A background image: a file name in the font's images store, placed by an affine transform."""
+
+    file_name: str
+    transform: Transform = IDENTITY
+    opacity: float = 1.0
+
+    def copy(self) -> ImageRef:
+        return ImageRef(self.file_name, self.transform, self.opacity)
+
+
+@dataclass(slots=True)
+class Glyph:
+    name: str
+    unicodes: list[int] = field(default_factory=list)
+    width: float = 0.0
+    contours: list[Contour] = field(default_factory=list)
+    components: list[Component] = field(default_factory=list)
+    anchors: list[Anchor] = field(default_factory=list)
+    guidelines: list[Guideline] = field(default_factory=list)
+    image: ImageRef | None = None
+    note: str | None = None
+    lib: dict[str, Any] = field(default_factory=dict)
+
+    def copy(self) -> Glyph:
+        """A deep copy of the design data (undo snapshots use this)."""
+        import copy as _copy
+
+        return Glyph(
+            self.name,
+            list(self.unicodes),
+            self.width,
+            [c.copy() for c in self.contours],
+            [c.copy() for c in self.components],
+            [a.copy() for a in self.anchors],
+            [g.copy() for g in self.guidelines],
+            self.image.copy() if self.image else None,
+            self.note,
+            _copy.deepcopy(self.lib),
+        )
