@@ -1,25 +1,37 @@
-"""Headless subcommands of the ``glyphsmith`` command."""
+"""Headless subcommands of the ``glyphsmith`` command.
+
+Each subcommand lives in its own module under ``core.commands`` with ``HELP`` (one line),
+``add_arguments(parser)`` and ``run(args) -> int``; it is imported only when used, so the
+command starts fast. User errors (GlyphsmithError, missing files) print one line and exit 2.
+"""
 
 from __future__ import annotations
 
 import argparse
+import importlib
 import sys
 
 from core.errors import GlyphsmithError
 
+# name -> module; add one line per subcommand.
 SUBCOMMANDS: dict[str, str] = {}
 
 
-def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="glyphsmith")
-    parser.add_subparsers(dest="command", required=True)
-    return parser
-
-
 def main(argv: list[str]) -> int:
-    args = _parser().parse_args(argv)
+    parser = argparse.ArgumentParser(prog="glyphsmith")
+    sub = parser.add_subparsers(dest="command", required=True)
+    name = argv[0] if argv else ""
+    for cmd, module_name in SUBCOMMANDS.items():
+        if cmd == name:
+            module = importlib.import_module(module_name)
+            p = sub.add_parser(cmd, help=module.HELP, description=module.HELP)
+            module.add_arguments(p)
+            p.set_defaults(func=module.run)
+        else:
+            sub.add_parser(cmd)
+    args = parser.parse_args(argv)
     try:
         return args.func(args)
     except GlyphsmithError as exc:
-        print(f"glyphsmith: {exc}", file=sys.stderr)
+        print(f"glyphsmith {name}: {exc}", file=sys.stderr)
         return 2

@@ -1,0 +1,1 @@
+"""One module per ``glyphsmith`` subcommand (see core.cli)."""
