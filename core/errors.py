@@ -3,3 +3,7 @@
 
 class GlyphsmithError(Exception):
     """A failure caused by the user's input, reported without a traceback (CLI exit code 2)."""
+
+
+class GlyphsmithWarning(UserWarning):
+    """Something the user should know that did not stop the operation (e.g. an outline changed elsewhere)."""

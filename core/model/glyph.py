@@ -48,9 +48,10 @@ class ImageRef:
     file_name: str
     transform: Transform = IDENTITY
     opacity: float = 1.0
+    color: str | None = None  # UFO colour string "r,g,b,a" tinting the image, or None
 
     def copy(self) -> ImageRef:
-        return ImageRef(self.file_name, self.transform, self.opacity)
+        return ImageRef(self.file_name, self.transform, self.opacity, self.color)
 
 
 @dataclass(slots=True)
@@ -65,6 +66,7 @@ class Glyph:
     image: ImageRef | None = None
     note: str | None = None
     lib: dict[str, Any] = field(default_factory=dict)
+    height: float = 0.0  # vertical advance (UFO glyph height); 0 when the font has no vertical metrics
 
     def copy(self) -> Glyph:
         """A deep copy of the design data (undo snapshots use this)."""
@@ -81,4 +83,5 @@ class Glyph:
             self.image.copy() if self.image else None,
             self.note,
             _copy.deepcopy(self.lib),
+            self.height,
         )

@@ -1,0 +1,1 @@
+"""Font files in and out of the model: UFO sources (ufo), OTF/TTF import (binary)."""

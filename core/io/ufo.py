@@ -1,0 +1,321 @@
+"""UFO 3 sources read into the model and written back (ufoLib2), losslessly for us and valid for others.
+
+Every fontinfo attribute is kept (ours in FontInfo's fields, the rest in ``FontInfo.extra`` as plain plist
+values), as are glyph order, kerning, groups, features, lib, images, data, and per glyph: unicodes, advances,
+anchors, guidelines, image reference, note and lib. What UFO cannot say (conic and rational cubic segments,
+their parameters, g2 nodes, contour scheme settings) goes into the glyph lib under ``LIB_KEY`` while the
+.glif points hold the cubic equivalent. On reading, that lib data is used only if it still draws exactly the
+points in the file; otherwise another editor changed the outline, the points win, and a warning says so.
+
+Only the default layer is read and written. Saving is atomic: the whole UFO is written to a temporary
+sibling directory and swapped in by renames, so an interrupted save leaves the previous UFO as it was.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import shutil
+import tempfile
+import warnings as _warnings
+from collections.abc import Mapping
+from enum import IntEnum
+from pathlib import Path
+from typing import Any
+
+import ufoLib2
+import ufoLib2.errors
+import ufoLib2.objects as ufo
+from fontTools.misc.transform import Transform
+from fontTools.ufoLib import fontInfoAttributesVersion3
+from fontTools.ufoLib.errors import UFOLibError
+
+from core.errors import GlyphsmithError, GlyphsmithWarning
+from core.model import Anchor, Contour, Font, FontInfo, Glyph, Guideline, ImageRef, Node, Segment
+from core.model.contour import NodeType, SegmentKind
+from core.model.pens import IMPLIED_NODE, SPLINE_KINDS, ModelPointPen, PenPoint, contour_points, draw_points
+
+LIB_KEY = "org.glyphsmith.contours"
+IMAGE_OPACITY_KEY = "org.glyphsmith.imageOpacity"
+GLYPH_ORDER_KEY = "public.glyphOrder"
+
+# fontinfo.plist attribute -> FontInfo field
+INFO_FIELDS = {
+    "familyName": "family_name",
+    "styleName": "style_name",
+    "versionMajor": "version_major",
+    "versionMinor": "version_minor",
+    "unitsPerEm": "units_per_em",
+    "ascender": "ascender",
+    "descender": "descender",
+    "xHeight": "x_height",
+    "capHeight": "cap_height",
+}
+
+# Largest coordinate difference between the file's points and the lib data's drawing still called a match.
+POINT_TOLERANCE = 1e-6
+
+# What a failing UFO library call raises on bad input (lxml's XMLSyntaxError is a SyntaxError; plistlib's
+# InvalidFileException is a ValueError).
+READ_ERRORS = (UFOLibError, ufoLib2.errors.Error, OSError, ValueError, TypeError, KeyError, SyntaxError)
+
+
+def read_font(path: str | os.PathLike, warnings: list[str] | None = None) -> Font:
+    """Read a UFO (3, or 2 converted by ufoLib) into the model.
+
+    Messages about outlines changed outside Glyphsmith are appended to ``warnings`` when given, else
+    issued as GlyphsmithWarning. Raises GlyphsmithError naming the file for anything unreadable.
+    """
+    path = Path(path)
+    if not path.exists():
+        raise GlyphsmithError(f"{path}: no such file or directory")
+    if not path.is_dir():
+        raise GlyphsmithError(f"{path}: not a UFO (a UFO is a directory)")
+    try:
+        source = ufoLib2.Font.open(path, lazy=False, validate=True)
+        messages: list[str] = []
+        font = _font_from_ufo(source, messages)
+    except READ_ERRORS as exc:
+        raise GlyphsmithError(f"{path}: not a readable UFO: {_one_line(exc)}") from exc
+    for message in messages:
+        if warnings is None:
+            _warnings.warn(f"{path}: {message}", GlyphsmithWarning, stacklevel=2)
+        else:
+            warnings.append(f"{path}: {message}")
+    return font
+
+
+def write_font(font: Font, path: str | os.PathLike) -> None:
+    """Write the font as a UFO 3 at ``path``, replacing what is there only once the new UFO is complete."""
+    path = Path(path)
+    try:
+        source = _font_to_ufo(font)
+    except (ValueError, TypeError, AttributeError) as exc:
+        raise GlyphsmithError(f"{path}: cannot write this font: {_one_line(exc)}") from exc
+    if not path.parent.is_dir():
+        raise GlyphsmithError(f"{path}: the folder {path.parent} does not exist")
+    try:
+        _save_atomically(source, path)
+    except (OSError, UFOLibError) as exc:
+        raise GlyphsmithError(f"{path}: cannot write: {_one_line(exc)}") from exc
+
+
+def _save_atomically(source: ufoLib2.Font, path: Path) -> None:
+    """Save into a temporary sibling, then rename the old UFO away, the new one in, and delete the old."""
+    tmp = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".saving", dir=path.parent))
+    try:
+        new, old = tmp / path.name, tmp / "previous"
+        source.save(new, formatVersion=3)
+        had_old = path.exists() or path.is_symlink()
+        if had_old:
+            os.rename(path, old)
+        try:
+            os.rename(new, path)
+        except BaseException:
+            if had_old:
+                os.rename(old, path)
+            raise
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def _one_line(exc: BaseException) -> str:
+    return " ".join(str(exc).split()) or type(exc).__name__
+
+
+# ---- reading ---------------------------------------------------------------------------------------
+
+
+def _font_from_ufo(source: ufoLib2.Font, messages: list[str]) -> Font:
+    lib = _plain(dict(source.lib))
+    order = lib.pop(GLYPH_ORDER_KEY, None)
+    layer = source.layers.defaultLayer
+    glyphs = {g.name: _glyph_from_ufo(g, messages) for g in layer}
+    return Font(
+        info=_info_from_ufo(source.info),
+        glyphs=glyphs,
+        glyph_order=list(order) if order is not None else list(glyphs),
+        kerning={tuple(pair): value for pair, value in source.kerning.items()},
+        groups={name: list(members) for name, members in source.groups.items()},
+        features=source.features.text or "",
+        lib=lib,
+        images={name: bytes(source.images[name]) for name in source.images},
+        data={name: bytes(source.data[name]) for name in source.data},
+    )
+
+
+def _info_from_ufo(info: ufo.Info) -> FontInfo:
+    model = FontInfo()
+    for attr in sorted(fontInfoAttributesVersion3):
+        value = getattr(info, attr, None)
+        if value is None:
+            continue
+        if attr in INFO_FIELDS:
+            setattr(model, INFO_FIELDS[attr], value)
+        else:
+            model.extra[attr] = _plain(value)
+    return model
+
+
+def _plain(value: Any) -> Any:
+    """ufoLib2's info records (guidelines, name records, WOFF metadata) as the plain values of the plist."""
+    if isinstance(value, IntEnum):
+        return int(value)
+    if isinstance(value, Mapping):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_plain(v) for v in value]
+    return value
+
+
+def _glyph_from_ufo(source: ufo.Glyph, messages: list[str]) -> Glyph:
+    pen = ModelPointPen()
+    source.drawPoints(pen)
+    lib = _plain(dict(source.lib))
+    contours = pen.contours
+    stored = lib.pop(LIB_KEY, None)
+    if stored is not None:
+        contours = _stored_contours(source, stored, contours, messages)
+    opacity = lib.pop(IMAGE_OPACITY_KEY, 1.0)
+    image = None
+    if source.image.fileName is not None:
+        image = ImageRef(
+            source.image.fileName, tuple(source.image.transformation), opacity, source.image.color
+        )
+    return Glyph(
+        name=source.name,
+        unicodes=list(source.unicodes),
+        width=source.width,
+        contours=contours,
+        components=pen.components,
+        anchors=[Anchor(a.name or "", a.x, a.y) for a in source.anchors],
+        guidelines=[_guideline_from_ufo(g) for g in source.guidelines],
+        image=image,
+        note=source.note,
+        lib=lib,
+        height=source.height,
+    )
+
+
+def _guideline_from_ufo(g: ufo.Guideline) -> Guideline:
+    """UFO guidelines with only x are vertical, with only y horizontal; the model always has all three."""
+    angle = g.angle if g.angle is not None else (90.0 if g.y is None else 0.0)
+    return Guideline(g.x or 0.0, g.y or 0.0, angle, g.name)
+
+
+def _stored_contours(
+    source: ufo.Glyph, stored: Any, from_points: list[Contour], messages: list[str]
+) -> list[Contour]:
+    """The contours from the lib data if they still draw the file's points; else the points, and a warning."""
+    try:
+        contours = [_contour_from_lib(c) for c in stored]
+        drawn = [contour_points(c) for c in contours]
+    except (ValueError, TypeError, KeyError, IndexError) as exc:
+        messages.append(
+            f"glyph {source.name!r}: unreadable {LIB_KEY} data ({_one_line(exc)}); "
+            "using the points in the file"
+        )
+        return from_points
+    in_file = [[((p.x, p.y), p.segmentType, p.smooth) for p in c] for c in source.contours]
+    if not _same_points(drawn, in_file):
+        messages.append(
+            f"glyph {source.name!r}: outline was changed by another editor; using the points in the file "
+            "(its conic and rational cubic segments and shape parameters are dropped)"
+        )
+        return from_points
+    return contours
+
+
+def _same_points(a: list[list[PenPoint]], b: list[list[PenPoint]]) -> bool:
+    if len(a) != len(b) or any(len(ca) != len(cb) for ca, cb in zip(a, b, strict=True)):
+        return False
+    return all(
+        ta == tb
+        and sa == sb
+        and math.isclose(pa[0], pb[0], abs_tol=POINT_TOLERANCE)
+        and math.isclose(pa[1], pb[1], abs_tol=POINT_TOLERANCE)
+        for ca, cb in zip(a, b, strict=True)
+        for (pa, ta, sa), (pb, tb, sb) in zip(ca, cb, strict=True)
+    )
+
+
+def _contour_from_lib(data: Mapping[str, Any]) -> Contour:
+    nodes = [Node(float(x), float(y), NodeType(t)) for x, y, t in data["nodes"]]
+    segments = [
+        Segment(
+            SegmentKind(s["kind"]),
+            [(float(x), float(y)) for x, y in s.get("handles", [])],
+            {k: float(v) for k, v in s.get("params", {}).items()},
+        )
+        for s in data["segments"]
+    ]
+    return Contour(
+        nodes, segments, bool(data["closed"]), {k: str(v) for k, v in data.get("params", {}).items()}
+    )
+
+
+# ---- writing ---------------------------------------------------------------------------------------
+
+
+def _font_to_ufo(font: Font) -> ufoLib2.Font:
+    target = ufoLib2.Font()
+    _info_to_ufo(font.info, target.info)
+    for glyph in font.ordered_glyphs():
+        _glyph_to_ufo(glyph, target.newGlyph(glyph.name))
+    target.lib.update(font.lib)
+    target.glyphOrder = list(font.glyph_order)
+    target.kerning.update(font.kerning)
+    target.groups.update({name: list(members) for name, members in font.groups.items()})
+    target.features.text = font.features
+    for name, blob in font.images.items():
+        target.images[name] = blob
+    for name, blob in font.data.items():
+        target.data[name] = blob
+    return target
+
+
+def _info_to_ufo(info: FontInfo, target: ufo.Info) -> None:
+    for attr, value in info.extra.items():
+        setattr(target, attr, value)
+    for attr, field_name in INFO_FIELDS.items():
+        setattr(target, attr, getattr(info, field_name))
+
+
+def _glyph_to_ufo(glyph: Glyph, target: ufo.Glyph) -> None:
+    target.unicodes = list(glyph.unicodes)
+    target.width = glyph.width
+    target.height = glyph.height
+    draw_points(glyph, target.getPointPen())
+    for a in glyph.anchors:
+        target.appendAnchor(ufo.Anchor(a.x, a.y, a.name or None))
+    for g in glyph.guidelines:
+        target.appendGuideline(ufo.Guideline(x=g.x, y=g.y, angle=g.angle, name=g.name))
+    if glyph.image is not None:
+        target.image = ufo.Image(glyph.image.file_name, Transform(*glyph.image.transform), glyph.image.color)
+    target.note = glyph.note
+    target.lib.update(glyph.lib)
+    if glyph.image is not None and glyph.image.opacity != 1.0:
+        target.lib[IMAGE_OPACITY_KEY] = glyph.image.opacity
+    if any(_needs_lib(c) for c in glyph.contours):
+        target.lib[LIB_KEY] = [_contour_to_lib(c) for c in glyph.contours]
+
+
+def _needs_lib(contour: Contour) -> bool:
+    """Whether the contour holds design data that its .glif points cannot express."""
+    return (
+        any(k != IMPLIED_NODE for k in contour.params)
+        or any(n.type == NodeType.G2 for n in contour.nodes)
+        or any(s.kind in SPLINE_KINDS or s.params for s in contour.segments)
+    )
+
+
+def _contour_to_lib(contour: Contour) -> dict[str, Any]:
+    return {
+        "closed": contour.closed,
+        "params": dict(contour.params),
+        "nodes": [[n.x, n.y, n.type.value] for n in contour.nodes],
+        "segments": [
+            {"kind": s.kind.value, "handles": [list(h) for h in s.handles], "params": dict(s.params)}
+            for s in contour.segments
+        ],
+    }

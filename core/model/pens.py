@@ -1,0 +1,242 @@
+"""The model meets fontTools pens: it draws into any pen and reads back from any pen or point pen.
+
+The point-pen form is the primary one because it carries each node's smooth flag; ``draw_glyph`` into a
+segment pen goes through fontTools' PointToSegmentPen, and reading from a segment pen goes through
+SegmentToPointPen (which guesses smooth flags from collinear handles). Lines, cubics and quadratics map one to
+one onto pen segments. Conic and rational cubic segments have no pen equivalent: they are drawn as their
+cubic approximation (``spline_cubics``), with the joins between the cubic pieces as extra smooth on-curve
+points.
+
+A TrueType contour made only of off-curve points becomes one node at the implied on-curve point between its
+last and first off-curve points, with a single quadratic segment through all of them, marked by
+``IMPLIED_NODE`` in the contour's params; it draws back as an all-off-curve contour while that node still
+sits at the implied point.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from fontTools.pens.basePen import decomposeSuperBezierSegment
+from fontTools.pens.pointPen import AbstractPointPen, PointToSegmentPen, SegmentToPointPen
+
+from core.model.contour import Contour, Node, NodeType, Point, Segment, SegmentKind
+from core.model.glyph import Component, Glyph
+
+# Contour params key marking a node that stands for TrueType's implied on-curve point (see module doc).
+IMPLIED_NODE = "implied_node"
+
+SPLINE_KINDS = frozenset({SegmentKind.CONIC, SegmentKind.RATIONAL_CUBIC})
+
+# Largest distance, in font units, between a conic or rational cubic segment and the cubics drawn for it.
+CUBIC_MAX_ERROR = 0.01
+
+# A point as a point pen sees it: position, segment type (None for off-curve), smooth flag.
+PenPoint = tuple[Point, str | None, bool]
+
+_POINT_TYPES = {SegmentKind.LINE: "line", SegmentKind.CUBIC: "curve", SegmentKind.QUADRATIC: "qcurve"}
+
+
+def draw_glyph(glyph: Glyph, pen: Any) -> None:
+    """Draw the glyph's contours and components into a fontTools segment pen."""
+    draw_points(glyph, PointToSegmentPen(pen))
+
+
+def draw_points(glyph: Glyph, point_pen: Any) -> None:
+    """Draw the glyph's contours and components into a fontTools point pen."""
+    for contour in glyph.contours:
+        draw_contour_points(contour, point_pen)
+    for component in glyph.components:
+        point_pen.addComponent(component.base, component.transform)
+
+
+def draw_contour_points(contour: Contour, point_pen: Any) -> None:
+    points = contour_points(contour)
+    if not points:
+        return
+    point_pen.beginPath()
+    for pt, segment_type, smooth in points:
+        point_pen.addPoint(pt, segment_type, smooth=smooth)
+    point_pen.endPath()
+
+
+def contour_points(contour: Contour) -> list[PenPoint]:
+    """The contour as point-pen points: on-curve nodes with their segment types, off-curve handles between."""
+    nodes, segments = contour.nodes, contour.segments
+    if not nodes:
+        return []
+    if _is_implied_start(contour):
+        return [(h, None, False) for h in segments[0].handles]
+    cubics = spline_cubics(contour) if any(s.kind in SPLINE_KINDS for s in segments) else {}
+    flat: list[PenPoint] = []
+    for i, seg in enumerate(segments):
+        end = nodes[(i + 1) % len(nodes)]
+        end_smooth = end.type != NodeType.CORNER
+        if seg.kind in SPLINE_KINDS:
+            pieces = cubics[i]
+            for k, piece in enumerate(pieces):
+                flat += [(_pt(piece[1]), None, False), (_pt(piece[2]), None, False)]
+                last = k == len(pieces) - 1
+                flat.append((end.pos, "curve", end_smooth) if last else (_pt(piece[3]), "curve", True))
+            continue
+        _check_handles(seg)
+        flat += [(h, None, False) for h in seg.handles]
+        flat.append((end.pos, _POINT_TYPES[seg.kind], end_smooth))
+    first = nodes[0]
+    if contour.closed:
+        return [flat[-1], *flat[:-1]]
+    return [(first.pos, "move", first.type != NodeType.CORNER), *flat]
+
+
+def spline_cubics(contour: Contour) -> dict[int, list[Any]]:
+    """Cubic pieces (arrays of 4 points) for each conic and rational cubic segment of the contour.
+
+    This is the one place where segment kinds without a pen equivalent become drawable: the spline engine
+    (core.splines) builds the contour's curves and each curve approximates itself by cubics within
+    CUBIC_MAX_ERROR (core.geometry's ``to_cubics``).
+    """
+    from core.splines import build_contour
+
+    curves = build_contour(contour)
+    return {
+        i: curves[i].to_cubics(CUBIC_MAX_ERROR)[0]
+        for i, seg in enumerate(contour.segments)
+        if seg.kind in SPLINE_KINDS
+    }
+
+
+def _pt(p: Sequence[float]) -> Point:
+    return (float(p[0]), float(p[1]))
+
+
+def _check_handles(seg: Segment) -> None:
+    n = len(seg.handles)
+    if (
+        (seg.kind == SegmentKind.LINE and n)
+        or (seg.kind == SegmentKind.CUBIC and n != 2)
+        or (seg.kind == SegmentKind.QUADRATIC and not n)
+    ):
+        raise ValueError(f"a {seg.kind} segment cannot have {n} handles")
+
+
+def _is_implied_start(contour: Contour) -> bool:
+    if not (contour.params.get(IMPLIED_NODE) and contour.closed and len(contour.nodes) == 1):
+        return False
+    seg = contour.segments[0]
+    if seg.kind != SegmentKind.QUADRATIC or len(seg.handles) < 2:
+        return False
+    return contour.nodes[0].pos == _midpoint(seg.handles[-1], seg.handles[0])
+
+
+def _midpoint(a: Point, b: Point) -> Point:
+    return ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)
+
+
+class ModelPointPen(AbstractPointPen):
+    """A point pen that collects what is drawn into it as model contours and components."""
+
+    def __init__(self) -> None:
+        self.contours: list[Contour] = []
+        self.components: list[Component] = []
+        self._points: list[PenPoint] | None = None
+
+    def beginPath(self, identifier: str | None = None, **kwargs: Any) -> None:
+        self._points = []
+
+    def addPoint(
+        self,
+        pt: tuple[float, float],
+        segmentType: str | None = None,
+        smooth: bool = False,
+        name: str | None = None,
+        identifier: str | None = None,
+        **kwargs: Any,
+    ) -> None:
+        if self._points is None:
+            raise ValueError("addPoint outside beginPath/endPath")
+        self._points.append(((pt[0], pt[1]), segmentType, bool(smooth)))
+
+    def endPath(self) -> None:
+        if self._points is None:
+            raise ValueError("endPath without beginPath")
+        if self._points:
+            self.contours.append(contour_from_points(self._points))
+        self._points = None
+
+    def addComponent(self, baseGlyphName: str, transformation: Any, identifier: str | None = None, **kw):
+        self.components.append(Component(baseGlyphName, tuple(float(v) for v in transformation)))
+
+
+class ModelPen(SegmentToPointPen):
+    """A segment pen that collects what is drawn into it as model contours (smooth flags guessed)."""
+
+    def __init__(self) -> None:
+        self.model = ModelPointPen()
+        super().__init__(self.model, guessSmooth=True)
+
+    @property
+    def contours(self) -> list[Contour]:
+        return self.model.contours
+
+    @property
+    def components(self) -> list[Component]:
+        return self.model.components
+
+
+def contour_from_points(points: Sequence[PenPoint]) -> Contour:
+    """Build a contour from one point-pen path (UFO point types: move, line, curve, qcurve, None)."""
+    if all(t is None for _, t, _ in points):
+        handles = [p for p, _, _ in points]
+        node = Node(*_midpoint(handles[-1], handles[0]), NodeType.SMOOTH)
+        return Contour([node], [Segment(SegmentKind.QUADRATIC, handles)], True, {IMPLIED_NODE: "true"})
+    closed = points[0][1] != "move"
+    if closed:
+        k = next(i for i, (_, t, _) in enumerate(points) if t is not None)
+        points = [*points[k:], *points[:k]]
+    nodes = [_node(points[0])]
+    segments: list[Segment] = []
+    offs: list[Point] = []
+    for p in [*points[1:], points[0]] if closed else points[1:]:
+        pt, segment_type, _ = p
+        if segment_type is None:
+            offs.append(pt)
+            continue
+        if segment_type == "move":
+            raise ValueError("a 'move' point in the middle of a contour")
+        _add_segment(nodes, segments, segment_type, offs, p)
+        offs = []
+    if offs:
+        raise ValueError("an open contour ends with off-curve points")
+    if closed:
+        nodes.pop()  # the loop came back to the first node
+    return Contour(nodes, segments, closed)
+
+
+def _node(p: PenPoint) -> Node:
+    (x, y), _, smooth = p
+    return Node(x, y, NodeType.SMOOTH if smooth else NodeType.CORNER)
+
+
+def _add_segment(
+    nodes: list[Node], segments: list[Segment], segment_type: str, offs: list[Point], end: PenPoint
+) -> None:
+    """Append the segment ending at ``end`` (and its end node); a curve with more than two off-curve
+    points (a 'super Bezier') becomes several cubics, as fontTools' BasePen draws it."""
+    if segment_type == "line" or not offs:
+        if segment_type == "line" and offs:
+            raise ValueError("off-curve points before a 'line' point")
+        segments.append(Segment(SegmentKind.LINE))
+    elif segment_type == "qcurve" or len(offs) == 1:
+        segments.append(Segment(SegmentKind.QUADRATIC, list(offs)))
+    elif segment_type == "curve" and len(offs) == 2:
+        segments.append(Segment(SegmentKind.CUBIC, list(offs)))
+    elif segment_type == "curve":
+        pieces = decomposeSuperBezierSegment([*offs, end[0]])
+        for h1, h2, on in pieces[:-1]:
+            segments.append(Segment(SegmentKind.CUBIC, [h1, h2]))
+            nodes.append(Node(on[0], on[1], NodeType.SMOOTH))
+        segments.append(Segment(SegmentKind.CUBIC, list(pieces[-1][:2])))
+    else:
+        raise ValueError(f"unknown point type {segment_type!r}")
+    nodes.append(_node(end))
