@@ -1,0 +1,1 @@
+"""Bitmap outline capture: boundary tracing, corner detection, polygonal approximation and curve fitting."""

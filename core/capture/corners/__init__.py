@@ -1,0 +1,41 @@
+"""Corner detectors on one interface (Sarfraz ch.11): a boundary in, corner indices and strengths out.
+
+`detect_corners(points, method, closed, **params)` runs the detector registered under `method` in
+`DETECTORS`; every detector takes the book's parameters as keyword arguments with the book's defaults.
+"""
+
+import inspect
+from collections.abc import Callable
+
+from core.capture.corners.base import Corners, as_boundary
+from core.capture.corners.ms06 import ms06
+from core.capture.corners.sam06 import sam06
+
+DETECTORS: dict[str, Callable[..., Corners]] = {
+    "sam06": sam06,
+    "ms06": ms06,
+}
+
+
+def detect_corners(points, method: str = "sam06", closed: bool = True, **params) -> Corners:
+    """Corners of an ordered boundary ((N, 2) integer chain points or sub-pixel floats).
+
+    Closed boundaries wrap around; ValueError for an unknown method, a malformed boundary or bad parameters.
+    """
+    try:
+        detector = DETECTORS[method]
+    except KeyError:
+        raise ValueError(f"unknown corner detector {method!r}; choose from {', '.join(DETECTORS)}") from None
+    boundary = as_boundary(points)
+    if len(boundary) < 3:
+        return Corners()
+    accepted = set(inspect.signature(detector).parameters) - {"points", "closed"}
+    unknown = set(params) - accepted
+    if unknown:
+        raise ValueError(
+            f"{method} has no parameter {', '.join(sorted(unknown))}; it takes {', '.join(sorted(accepted))}"
+        )
+    return detector(boundary, closed=closed, **params)
+
+
+__all__ = ["DETECTORS", "Corners", "detect_corners"]

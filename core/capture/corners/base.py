@@ -1,0 +1,106 @@
+"""What every corner detector shares: the checked boundary, the result type and cyclic index helpers.
+
+A boundary is an ordered (N, 2) array of points, integer chain points or sub-pixel floats. On a closed
+boundary indices wrap (Sarfraz §11.2: "indices are modulo n"); on an open one they are clipped to the ends.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Corners:
+    """Corner positions (indices into the boundary, ascending) and their strengths (larger = sharper).
+
+    A strength is on the detector's own scale (SAM06: chord distance in px, MS06: 1 - nR3/eta, ...), so
+    strengths compare corners of one run, not detectors with each other.
+    """
+
+    indices: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    strengths: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=float))
+
+    def __len__(self) -> int:
+        return len(self.indices)
+
+
+def as_boundary(points) -> np.ndarray:
+    """The points as a float (N, 2) array; ValueError for any other shape or a non-finite coordinate."""
+    arr = np.asarray(points, dtype=float)
+    if arr.ndim != 2 or arr.shape[1] != 2:
+        raise ValueError(f"a boundary is an (N, 2) array of points, got shape {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError("a boundary contains NaN or infinite coordinates")
+    return arr
+
+
+def make_corners(indices, strengths) -> Corners:
+    """Corners sorted by index."""
+    indices = np.asarray(indices, dtype=int).reshape(-1)
+    strengths = np.asarray(strengths, dtype=float).reshape(-1)
+    order = np.argsort(indices, kind="stable")
+    return Corners(indices[order], strengths[order])
+
+
+def offset_indices(n: int, offsets: np.ndarray, closed: bool) -> tuple[np.ndarray, np.ndarray]:
+    """Index table idx[i, j] = i + offsets[j] for every point i, and a mask of the entries that exist.
+
+    Closed boundaries wrap modulo n; on open ones entries that fall off either end are masked out (their
+    index is clipped so that the table can still be used for gathering).
+    """
+    raw = np.arange(n)[:, None] + np.asarray(offsets, dtype=int)[None, :]
+    if closed:
+        return raw % n, np.ones(raw.shape, dtype=bool)
+    valid = (raw >= 0) & (raw < n)
+    return np.clip(raw, 0, n - 1), valid
+
+
+def runs(mask: np.ndarray, closed: bool) -> list[np.ndarray]:
+    """Runs of consecutive True entries, as index arrays; on a closed boundary a run may wrap past the end."""
+    mask = np.asarray(mask, dtype=bool)
+    n = len(mask)
+    if n == 0 or not mask.any():
+        return []
+    if mask.all():
+        return [np.arange(n)]
+    idx = np.flatnonzero(mask)
+    breaks = np.flatnonzero(np.diff(idx) > 1) + 1
+    groups = np.split(idx, breaks)
+    if closed and len(groups) > 1 and mask[0] and mask[-1]:
+        groups[0] = np.concatenate([groups.pop(), groups[0]])
+    return groups
+
+
+def unique_order(values: np.ndarray) -> np.ndarray:
+    """A strict total order on the values: rank[i] > rank[j] when values[i] > values[j], ties go to the
+    lower index, so non-maximum suppression never keeps two equal neighbours."""
+    order = np.lexsort((-np.arange(len(values)), values))
+    rank = np.empty(len(values), dtype=int)
+    rank[order] = np.arange(len(values))
+    return rank
+
+
+def suppress_non_maxima(
+    strengths: np.ndarray, candidates: np.ndarray, reach: np.ndarray | int, closed: bool
+) -> np.ndarray:
+    """The candidates whose strength is the highest among the candidates within `reach` points on each side.
+
+    `reach` is one number or one per point (the region of support of Teh-Chin and RJ73 varies by point).
+    """
+    n = len(strengths)
+    candidates = np.asarray(candidates, dtype=int)
+    if len(candidates) == 0:
+        return candidates
+    rank = np.where(np.isin(np.arange(n), candidates), unique_order(strengths), -1)
+    reach = np.broadcast_to(np.asarray(reach, dtype=int), (n,))
+    keep = []
+    for i in candidates:
+        r = int(min(reach[i], n - 1)) if closed else int(reach[i])
+        if r <= 0:
+            keep.append(i)
+            continue
+        window = np.concatenate([np.arange(i - r, i), np.arange(i + 1, i + r + 1)])
+        window = window % n if closed else window[(window >= 0) & (window < n)]
+        if len(window) == 0 or rank[i] > rank[window].max():
+            keep.append(i)
+    return np.asarray(keep, dtype=int)

@@ -1,0 +1,103 @@
+"""Corner detectors on one interface: known corners found, none on smooth curves, closed contours wrap."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from core.capture.corners import DETECTORS, detect_corners
+from core.capture.polygon.chaincode import shape
+
+from .conftest import raster_polygon
+
+METHODS = sorted(DETECTORS)
+
+
+def corner_points(boundary, method, **params):
+    found = detect_corners(boundary, method, **params)
+    assert np.all(np.diff(found.indices) > 0)
+    assert len(found.strengths) == len(found.indices)
+    return boundary[found.indices]
+
+
+def assert_matches(found, truth, tolerance=1.5):
+    assert len(found) == len(truth), f"found {found.tolist()}, expected {truth.tolist()}"
+    dist = np.hypot(*(found[:, None, :] - truth[None, :, :]).transpose(2, 0, 1))
+    assert np.all(dist.min(axis=0) <= tolerance), f"found {found.tolist()}, expected {truth.tolist()}"
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_polygon_corners_found_exactly_once(method, shapes):
+    for name, (boundary, truth) in shapes.items():
+        try:
+            assert_matches(corner_points(boundary, method), truth)
+        except AssertionError as exc:
+            raise AssertionError(f"{method} on {name}: {exc}") from None
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_circle_has_no_corners(method, disc):
+    assert len(detect_corners(disc, method)) == 0
+
+
+@pytest.mark.parametrize("method", METHODS)
+@settings(max_examples=8, derandomize=True, deadline=None)
+@given(shift=st.integers(0, 479))
+def test_closed_contour_wraps_around(method, shift):
+    boundary = raster_polygon([(50, 50), (170, 50), (170, 170), (50, 170)])
+    expected = set(detect_corners(boundary, method).indices)
+    rolled = detect_corners(np.roll(boundary, -shift, axis=0), method)
+    assert set((rolled.indices + shift) % len(boundary)) == expected
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_open_curve_ends_are_not_corners(method):
+    boundary = raster_polygon([(50, 50), (170, 50), (170, 170), (50, 170)])
+    start = int(np.flatnonzero((boundary == (50, 50)).all(axis=1))[0])
+    arc = np.roll(boundary, -start - 30, axis=0)[:230]
+    found = arc[detect_corners(arc, method, closed=False).indices]
+    inner = [p for p in [(50, 170), (170, 170), (170, 50)] if (arc == p).all(axis=1).any()]
+    assert_matches(found, np.array(inner, float))
+
+
+def test_sam06_threshold_and_range():
+    boundary = raster_polygon([(50, 50), (170, 50), (170, 170), (50, 170)])
+    # the corner's largest chord distance is 7*7/sqrt(98) = 4.95 px at L = 14
+    assert np.allclose(detect_corners(boundary, "sam06").strengths, 49 / np.sqrt(98))
+    assert len(detect_corners(boundary, "sam06", D=5.0)) == 0
+    notch = raster_polygon([(50, 50), (170, 50), (170, 170), (116, 170), (110, 164), (104, 170), (50, 170)])
+    assert len(detect_corners(notch, "sam06", R=4)) > len(detect_corners(notch, "sam06"))
+
+
+# Regression pins on the Teh-Chin test shapes (Sarfraz Fig 12.2) at the book's default parameters.
+PINNED = {
+    ("sam06", "chromosome"): [24, 53],
+    ("sam06", "semicircle"): [7, 32, 70, 89],
+    ("ms06", "chromosome"): [6, 22, 39],
+    ("ms06", "semicircle"): [13, 32, 36, 45, 52, 57, 68, 72, 95],
+}
+
+
+@pytest.mark.parametrize(("method", "name"), sorted(PINNED))
+def test_teh_chin_shapes_pinned(method, name):
+    assert detect_corners(shape(name), method).indices.tolist() == PINNED[method, name]
+
+
+@pytest.mark.parametrize(
+    ("points", "kwargs", "message"),
+    [
+        (np.zeros((5, 3)), {}, "shape"),
+        (np.array([[0, 0], [np.nan, 1], [2, 2]]), {}, "NaN"),
+        (np.zeros((5, 2)), {"method": "harris"}, "unknown corner detector"),
+        (np.zeros((5, 2)), {"method": "sam06", "K": 3}, "no parameter K"),
+    ],
+)
+def test_bad_input_is_a_clear_error(points, kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        detect_corners(points, **kwargs)
+
+
+def test_tiny_boundaries_have_no_corners():
+    assert len(detect_corners(np.zeros((2, 2)))) == 0
+    for method in METHODS:
+        assert len(detect_corners(np.array([[0, 0], [1, 0], [1, 1], [0, 1]], float), method)) == 0
