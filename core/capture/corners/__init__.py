@@ -8,12 +8,22 @@ import inspect
 from collections.abc import Callable
 
 from core.capture.corners.base import Corners, as_boundary
+from core.capture.corners.bt87 import bt87
+from core.capture.corners.cs99 import cs99
+from core.capture.corners.fd77 import fd77
 from core.capture.corners.ms06 import ms06
+from core.capture.corners.rj73 import rj73
+from core.capture.corners.rw75 import rw75
 from core.capture.corners.sam06 import sam06
 
 DETECTORS: dict[str, Callable[..., Corners]] = {
     "sam06": sam06,
     "ms06": ms06,
+    "cs99": cs99,
+    "bt87": bt87,
+    "fd77": fd77,
+    "rw75": rw75,
+    "rj73": rj73,
 }
 
 

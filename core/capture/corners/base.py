@@ -80,27 +80,50 @@ def unique_order(values: np.ndarray) -> np.ndarray:
     return rank
 
 
-def suppress_non_maxima(
-    strengths: np.ndarray, candidates: np.ndarray, reach: np.ndarray | int, closed: bool
-) -> np.ndarray:
-    """The candidates whose strength is the highest among the candidates within `reach` points on each side.
+def window(i: int, reach: int, n: int, closed: bool) -> np.ndarray:
+    """Indices within `reach` points of i on either side, i itself excluded."""
+    if closed:
+        reach = min(reach, n - 1)
+    w = np.concatenate([np.arange(i - reach, i), np.arange(i + 1, i + reach + 1)])
+    return w % n if closed else w[(w >= 0) & (w < n)]
 
-    `reach` is one number or one per point (the region of support of Teh-Chin and RJ73 varies by point).
+
+def suppress_non_maxima(
+    strengths: np.ndarray, candidates, reach, closed: bool, ties: str = "first"
+) -> np.ndarray:
+    """The candidates whose strength beats every other candidate's within `reach` points on each side.
+
+    `reach` is one number or one per point (RJ73 and Teh-Chin use each point's region of support).
+    `ties`: "first" keeps the lower index of equal strengths, "keep" keeps all of them (>=), "drop" keeps
+    none of them (a strict >, as RJ73 states it).
     """
     n = len(strengths)
     candidates = np.asarray(candidates, dtype=int)
     if len(candidates) == 0:
         return candidates
-    rank = np.where(np.isin(np.arange(n), candidates), unique_order(strengths), -1)
+    member = np.zeros(n, dtype=bool)
+    member[candidates] = True
+    score = unique_order(strengths) if ties == "first" else np.asarray(strengths, dtype=float)
+    score = np.where(member, score, -np.inf)
     reach = np.broadcast_to(np.asarray(reach, dtype=int), (n,))
     keep = []
     for i in candidates:
-        r = int(min(reach[i], n - 1)) if closed else int(reach[i])
-        if r <= 0:
-            keep.append(i)
-            continue
-        window = np.concatenate([np.arange(i - r, i), np.arange(i + 1, i + r + 1)])
-        window = window % n if closed else window[(window >= 0) & (window < n)]
-        if len(window) == 0 or rank[i] > rank[window].max():
+        w = window(int(i), int(reach[i]), n, closed)
+        best = score[w].max() if len(w) else -np.inf
+        if score[i] > best or (ties == "keep" and score[i] == best):
             keep.append(i)
     return np.asarray(keep, dtype=int)
+
+
+def separated_strongest(strengths: np.ndarray, candidates, spacing: int, closed: bool) -> np.ndarray:
+    """Greedy pick, strongest first, of candidates at least `spacing` points from every pick so far
+    (FD77/BT87: "corners separated by at least k+1 steps")."""
+    n = len(strengths)
+    chosen: list[int] = []
+    for i in sorted(np.asarray(candidates, dtype=int), key=lambda j: (-strengths[j], j)):
+        gaps = [abs(int(i) - j) for j in chosen]
+        if closed:
+            gaps = [min(g, n - g) for g in gaps]
+        if all(g >= spacing for g in gaps):
+            chosen.append(int(i))
+    return np.asarray(sorted(chosen), dtype=int)
