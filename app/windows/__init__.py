@@ -1,0 +1,1 @@
+"""Top-level windows: the font overview and the glyph editor."""

@@ -1,0 +1,206 @@
+"""The font window: the glyph grid, the File/Edit/Glyph menus, and the document's life cycle
+(new, open, import, save, save as, recent files, the unsaved-changes prompt)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from PyQt6.QtCore import Qt
+from PyQt6.QtGui import QAction, QCloseEvent, QKeySequence
+from PyQt6.QtWidgets import QApplication, QFileDialog, QInputDialog, QMainWindow, QMessageBox
+
+from app.commands import AddGlyphs, DeleteGlyphs, RenameGlyph
+from app.document import FontDocument, new_font
+from app.outline import OutlineCache
+from app.recent import add_recent_file, clear_recent_files, recent_files
+from app.windows.glyph_grid import GlyphGrid
+from core.errors import GlyphsmithError
+from core.io.ufo import read_font, write_font
+from core.model import Glyph
+
+FONT_FILTER = "UFO (*.ufo)"
+
+# Open font windows; a window leaves this set when it closes.
+WINDOWS: set[FontWindow] = set()
+
+
+def load_document(path: Path) -> FontDocument:
+    """Open a UFO as a document; what the reader noticed (outlines changed by another editor) is kept
+    in ``doc.warnings`` for the window to show."""
+    if path.suffix.lower() != ".ufo":
+        raise GlyphsmithError(f"{path}: not a UFO")
+    warnings: list[str] = []
+    doc = FontDocument(read_font(path, warnings), path)
+    doc.warnings = warnings
+    return doc
+
+
+class FontWindow(QMainWindow):
+    """One window per open font."""
+
+    def __init__(self, doc: FontDocument, parent=None) -> None:
+        super().__init__(parent)
+        self.doc = doc
+        self.outlines = OutlineCache(doc)
+        self.grid = GlyphGrid(doc, self.outlines, self)
+        self.setCentralWidget(self.grid)
+        self.resize(760, 560)
+        self.setAttribute(Qt.WidgetAttribute.WA_DeleteOnClose)
+        WINDOWS.add(self)
+        self._build_actions()
+        doc.undo_stack.cleanChanged.connect(lambda clean: self.setWindowModified(not clean))
+        doc.pathChanged.connect(self._update_title)
+        self._update_title()
+        for warning in doc.warnings:
+            self.statusBar().showMessage(warning)
+
+    # -- actions -------------------------------------------------------------------------------------
+    def _action(self, menu, text: str, slot, shortcut=None) -> QAction:
+        action = QAction(text, self)
+        if shortcut is not None:
+            action.setShortcut(QKeySequence(shortcut))
+        action.triggered.connect(lambda _checked=False: slot())
+        menu.addAction(action)
+        return action
+
+    def _build_actions(self) -> None:
+        file = self.menuBar().addMenu("&File")
+        self._action(file, "&New Font", self.new_window, QKeySequence.StandardKey.New)
+        self._action(file, "&Open…", self.open_dialog, QKeySequence.StandardKey.Open)
+        self.recent_menu = file.addMenu("Open &Recent")
+        self.recent_menu.aboutToShow.connect(self._fill_recent_menu)
+        file.addSeparator()
+        self._action(file, "&Save", self.save, QKeySequence.StandardKey.Save)
+        self._action(file, "Save &As…", self.save_as, QKeySequence.StandardKey.SaveAs)
+        file.addSeparator()
+        self._action(file, "&Close", self.close, QKeySequence.StandardKey.Close)
+        self._action(file, "&Quit", QApplication.closeAllWindows, QKeySequence.StandardKey.Quit)
+        edit = self.menuBar().addMenu("&Edit")
+        stack = self.doc.undo_stack
+        self.undo_action = stack.createUndoAction(self, "&Undo")
+        self.undo_action.setShortcut(QKeySequence.StandardKey.Undo)
+        self.redo_action = stack.createRedoAction(self, "&Redo")
+        self.redo_action.setShortcut(QKeySequence.StandardKey.Redo)
+        edit.addActions([self.undo_action, self.redo_action])
+        glyph = self.menuBar().addMenu("&Glyph")
+        self._action(glyph, "&Add Glyphs…", self.add_glyphs_dialog, "Ctrl+Shift+N")
+        self._action(glyph, "&Rename Glyph…", self.rename_glyph_dialog, "F2")
+        self._action(glyph, "&Delete Glyphs", self.delete_selected_glyphs, QKeySequence.StandardKey.Delete)
+
+    def _update_title(self) -> None:
+        self.setWindowTitle(f"{self.doc.display_name}[*] — Glyphsmith")
+
+    # -- files -------------------------------------------------------------------------------------
+    def new_window(self) -> FontWindow:
+        window = FontWindow(FontDocument(new_font()))
+        window.show()
+        return window
+
+    def open_path(self, path: Path) -> FontWindow | None:
+        """Open a font in a new window; a file that cannot be read is reported, nothing else changes."""
+        try:
+            doc = load_document(Path(path))
+        except GlyphsmithError as exc:
+            QMessageBox.critical(self, "Open Font", str(exc))
+            return None
+        if doc.path is not None:
+            add_recent_file(doc.path)
+        window = FontWindow(doc)
+        window.show()
+        return window
+
+    def open_dialog(self) -> None:
+        name, _ = QFileDialog.getOpenFileName(self, "Open Font", "", FONT_FILTER)
+        if name:
+            self.open_path(Path(name))
+
+    def _fill_recent_menu(self) -> None:
+        self.recent_menu.clear()
+        for path in recent_files():
+            action = self.recent_menu.addAction(str(path))
+            action.triggered.connect(lambda _checked=False, p=path: self.open_path(p))
+        self.recent_menu.addSeparator()
+        self.recent_menu.addAction("Clear Menu", clear_recent_files)
+
+    def save(self) -> bool:
+        if self.doc.path is None:
+            return self.save_as()
+        return self.save_to(self.doc.path)
+
+    def save_as(self) -> bool:
+        suggested = self.doc.imported_from.with_suffix(".ufo") if self.doc.imported_from else "Untitled.ufo"
+        name, _ = QFileDialog.getSaveFileName(self, "Save Font As", str(suggested), "UFO (*.ufo)")
+        if not name:
+            return False
+        path = Path(name)
+        return self.save_to(path if path.suffix.lower() == ".ufo" else path.with_suffix(".ufo"))
+
+    def save_to(self, path: Path) -> bool:
+        """Write the font as a UFO (atomically, by core.io.ufo); on failure the old file is intact."""
+        try:
+            write_font(self.doc.font, path)
+        except (GlyphsmithError, OSError) as exc:
+            QMessageBox.critical(self, "Save Font", f"Could not save {path}: {exc}")
+            return False
+        self.doc.saved_as(path)
+        add_recent_file(path)
+        return True
+
+    # -- glyphs --------------------------------------------------------------------------------------
+    def add_glyphs(self, names: list[str]) -> list[str]:
+        """Add empty glyphs for the names not in the font yet (a one-character name gets its unicode)."""
+        fresh = [n for n in dict.fromkeys(names) if n and n not in self.doc.font.glyphs]
+        if fresh:
+            glyphs = [Glyph(n, [ord(n)] if len(n) == 1 else [], 500.0) for n in fresh]
+            self.doc.undo_stack.push(AddGlyphs(self.doc, glyphs))
+        return fresh
+
+    def add_glyphs_dialog(self) -> None:
+        text, ok = QInputDialog.getText(self, "Add Glyphs", "Glyph names (separated by spaces):")
+        if ok:
+            self.add_glyphs(text.split())
+
+    def rename_glyph(self, old: str, new: str) -> None:
+        if new and new != old:
+            if new in self.doc.font.glyphs:
+                QMessageBox.warning(self, "Rename Glyph", f"A glyph named {new!r} already exists.")
+                return
+            self.doc.undo_stack.push(RenameGlyph(self.doc, old, new))
+            self.grid.select_name(new)
+
+    def rename_glyph_dialog(self) -> None:
+        names = self.grid.selected_names()
+        if len(names) == 1:
+            new, ok = QInputDialog.getText(self, "Rename Glyph", f"New name for {names[0]}:", text=names[0])
+            if ok:
+                self.rename_glyph(names[0], new.strip())
+
+    def delete_selected_glyphs(self) -> None:
+        names = self.grid.selected_names()
+        if names:
+            self.doc.undo_stack.push(DeleteGlyphs(self.doc, names))
+
+    # -- closing -------------------------------------------------------------------------------------
+    def closeEvent(self, event: QCloseEvent) -> None:
+        if self.maybe_save():
+            WINDOWS.discard(self)
+            event.accept()
+        else:
+            event.ignore()
+
+    def maybe_save(self) -> bool:
+        """Ask what to do with unsaved changes; False means the user cancelled."""
+        if not self.doc.modified:
+            return True
+        answer = QMessageBox.warning(
+            self,
+            "Glyphsmith",
+            f"Do you want to save the changes to {self.doc.display_name}?",
+            QMessageBox.StandardButton.Save
+            | QMessageBox.StandardButton.Discard
+            | QMessageBox.StandardButton.Cancel,
+            QMessageBox.StandardButton.Save,
+        )
+        if answer == QMessageBox.StandardButton.Save:
+            return self.save()
+        return answer == QMessageBox.StandardButton.Discard

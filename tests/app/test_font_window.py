@@ -1,0 +1,113 @@
+"""The font window: a grid of glyph cells, shown and rendered for real."""
+
+from __future__ import annotations
+
+import pytest
+from PyQt6.QtCore import Qt, QTimer
+from PyQt6.QtGui import QImage
+from PyQt6.QtWidgets import QApplication, QInputDialog
+
+from app.application import first_window
+from app.document import FontDocument, new_font
+from app.windows.font_window import FontWindow
+
+
+def ink_fraction(image: QImage) -> float:
+    """Share of pixels that differ clearly from the most common (background) colour."""
+    image = image.convertToFormat(QImage.Format.Format_RGB32)
+    ptr = image.constBits()
+    ptr.setsize(image.sizeInBytes())
+    import numpy as np
+
+    pixels = np.frombuffer(ptr, dtype=np.uint32).reshape(image.height(), image.bytesPerLine() // 4)
+    values, counts = np.unique(pixels, return_counts=True)
+    background = values[np.argmax(counts)]
+    return float(np.mean(pixels != background))
+
+
+def test_new_font_grid_has_a_cell_per_glyph(qtbot):
+    window = FontWindow(FontDocument(new_font()))
+    qtbot.addWidget(window)
+    window.show()
+    qtbot.waitExposed(window)
+    names = [window.grid.model().index(r).data() for r in range(window.grid.model().rowCount())]
+    assert names[:3] == ["space", "exclam", "quotedbl"]
+    assert len(names) == 95
+    assert "Untitled" in window.windowTitle()
+
+
+def test_main_window_renders_to_a_png_that_is_not_blank(qtbot, tmp_path):
+    window = first_window(None)
+    qtbot.addWidget(window)
+    window.show()
+    qtbot.waitExposed(window)
+    target = tmp_path / "window.png"
+    assert window.grab().save(str(target))
+    image = QImage(str(target))
+    assert image.width() >= 600 and image.height() >= 400
+    assert ink_fraction(image) > 0.02
+
+
+def click_cell(qtbot, window: FontWindow, name: str) -> None:
+    grid = window.grid
+    index = grid.model().index(grid.model().names.index(name))
+    grid.scrollTo(index)
+    qtbot.mouseClick(grid.viewport(), Qt.MouseButton.LeftButton, pos=grid.visualRect(index).center())
+
+
+def answer_next_dialog(text: str) -> None:
+    """Type into the next modal input dialog and accept it (run from a timer, as the dialog blocks)."""
+
+    def answer() -> None:
+        dialog = QApplication.activeModalWidget()
+        assert isinstance(dialog, QInputDialog)
+        dialog.setTextValue(text)
+        dialog.accept()
+
+    QTimer.singleShot(0, answer)
+
+
+def reactivate(qtbot, window) -> None:
+    """Give the window back its activation after a modal dialog (the offscreen platform does not)."""
+    window.activateWindow()
+    qtbot.waitUntil(lambda: QApplication.activeWindow() is window, timeout=2000)
+
+
+@pytest.fixture
+def font_window(qtbot):
+    window = FontWindow(FontDocument(new_font()))
+    qtbot.addWidget(window)
+    window.show()
+    qtbot.waitExposed(window)
+    window.activateWindow()
+    yield window
+    window.doc.undo_stack.setClean()  # no unsaved-changes prompt when the test closes the window
+
+
+def test_delete_rename_add_glyphs_with_keys_and_undo_each(qtbot, font_window):
+    font = font_window.doc.font
+    click_cell(qtbot, font_window, "A")
+    assert font_window.grid.selected_names() == ["A"]
+    qtbot.keyClick(font_window.grid, Qt.Key.Key_Delete)
+    assert "A" not in font.glyphs and font_window.doc.modified
+    qtbot.keyClick(font_window.grid, Qt.Key.Key_Z, Qt.KeyboardModifier.ControlModifier)
+    assert font.glyph_order.index("A") == 33 and not font_window.doc.modified
+
+    click_cell(qtbot, font_window, "B")
+    answer_next_dialog("B.alt")
+    qtbot.keyClick(font_window.grid, Qt.Key.Key_F2)
+    reactivate(qtbot, font_window)
+    assert "B" not in font.glyphs and font.glyphs["B.alt"].unicodes == [0x42]
+    assert font_window.grid.selected_names() == ["B.alt"]
+
+    answer_next_dialog("Aring uni0141 A")
+    qtbot.keyClick(
+        font_window.grid,
+        Qt.Key.Key_N,
+        Qt.KeyboardModifier.ControlModifier | Qt.KeyboardModifier.ShiftModifier,
+    )
+    reactivate(qtbot, font_window)
+    assert font.glyph_order[-2:] == ["Aring", "uni0141"]
+    for _ in range(2):
+        qtbot.keyClick(font_window.grid, Qt.Key.Key_Z, Qt.KeyboardModifier.ControlModifier)
+    assert font.glyph_order == new_font().glyph_order
