@@ -1,1 +1,54 @@
-"""Font files in and out of the model: UFO sources (ufo), OTF/TTF import (binary)."""
+"""Font files in and out of the model: UFO sources (``ufo``), OTF/TTF import (``binary``).
+
+``open_font`` and ``save_font`` pick the reader or writer by the file's extension; readers and writers raise
+GlyphsmithError naming the file for what they cannot do, and readers report what they could not keep as
+warnings.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from core.errors import GlyphsmithError
+from core.model import Font
+
+READABLE = (".ufo", ".otf", ".ttf")
+WRITABLE = (".ufo",)
+
+
+def open_font(path: str | os.PathLike, warnings: list[str] | None = None) -> Font:
+    """Read a .ufo source or import an .otf/.ttf font into the model."""
+    path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix == ".ufo":
+        from core.io.ufo import read_font
+
+        return read_font(path, warnings)
+    if suffix in (".otf", ".ttf"):
+        from core.io.binary import import_font
+
+        return import_font(path, warnings)
+    if not path.exists():
+        raise GlyphsmithError(f"{path}: no such file or directory")
+    raise GlyphsmithError(
+        f"{path}: unknown font format {suffix or '(no extension)'!r}; can open {', '.join(READABLE)}"
+    )
+
+
+def check_writable(path: str | os.PathLike) -> None:
+    """Raise GlyphsmithError unless ``save_font`` can write this kind of file (checked before any work)."""
+    suffix = Path(path).suffix.lower()
+    if suffix not in WRITABLE:
+        raise GlyphsmithError(
+            f"{path}: cannot write {suffix or 'files without an extension'!r}; "
+            f"can write {', '.join(WRITABLE)}"
+        )
+
+
+def save_font(font: Font, path: str | os.PathLike) -> None:
+    """Write the font in the format named by the extension; the one place where output formats are chosen."""
+    check_writable(path)
+    from core.io.ufo import write_font
+
+    write_font(font, path)

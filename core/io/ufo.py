@@ -17,7 +17,6 @@ import math
 import os
 import shutil
 import tempfile
-import warnings as _warnings
 from collections.abc import Mapping
 from enum import IntEnum
 from pathlib import Path
@@ -30,7 +29,7 @@ from fontTools.misc.transform import Transform
 from fontTools.ufoLib import fontInfoAttributesVersion3
 from fontTools.ufoLib.errors import UFOLibError
 
-from core.errors import GlyphsmithError, GlyphsmithWarning
+from core.errors import GlyphsmithError, deliver_warnings, one_line
 from core.model import Anchor, Contour, Font, FontInfo, Glyph, Guideline, ImageRef, Node, Segment
 from core.model.contour import NodeType, SegmentKind
 from core.model.pens import IMPLIED_NODE, SPLINE_KINDS, ModelPointPen, PenPoint, contour_points, draw_points
@@ -76,12 +75,8 @@ def read_font(path: str | os.PathLike, warnings: list[str] | None = None) -> Fon
         messages: list[str] = []
         font = _font_from_ufo(source, messages)
     except READ_ERRORS as exc:
-        raise GlyphsmithError(f"{path}: not a readable UFO: {_one_line(exc)}") from exc
-    for message in messages:
-        if warnings is None:
-            _warnings.warn(f"{path}: {message}", GlyphsmithWarning, stacklevel=2)
-        else:
-            warnings.append(f"{path}: {message}")
+        raise GlyphsmithError(f"{path}: not a readable UFO: {one_line(exc)}") from exc
+    deliver_warnings([f"{path}: {m}" for m in messages], warnings)
     return font
 
 
@@ -91,13 +86,13 @@ def write_font(font: Font, path: str | os.PathLike) -> None:
     try:
         source = _font_to_ufo(font)
     except (ValueError, TypeError, AttributeError) as exc:
-        raise GlyphsmithError(f"{path}: cannot write this font: {_one_line(exc)}") from exc
+        raise GlyphsmithError(f"{path}: cannot write this font: {one_line(exc)}") from exc
     if not path.parent.is_dir():
         raise GlyphsmithError(f"{path}: the folder {path.parent} does not exist")
     try:
         _save_atomically(source, path)
     except (OSError, UFOLibError) as exc:
-        raise GlyphsmithError(f"{path}: cannot write: {_one_line(exc)}") from exc
+        raise GlyphsmithError(f"{path}: cannot write: {one_line(exc)}") from exc
 
 
 def _save_atomically(source: ufoLib2.Font, path: Path) -> None:
@@ -117,10 +112,6 @@ def _save_atomically(source: ufoLib2.Font, path: Path) -> None:
             raise
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-
-
-def _one_line(exc: BaseException) -> str:
-    return " ".join(str(exc).split()) or type(exc).__name__
 
 
 # ---- reading ---------------------------------------------------------------------------------------
@@ -212,7 +203,7 @@ def _stored_contours(
         drawn = [contour_points(c) for c in contours]
     except (ValueError, TypeError, KeyError, IndexError) as exc:
         messages.append(
-            f"glyph {source.name!r}: unreadable {LIB_KEY} data ({_one_line(exc)}); "
+            f"glyph {source.name!r}: unreadable {LIB_KEY} data ({one_line(exc)}); "
             "using the points in the file"
         )
         return from_points

@@ -40,7 +40,15 @@ _POINT_TYPES = {SegmentKind.LINE: "line", SegmentKind.CUBIC: "curve", SegmentKin
 
 def draw_glyph(glyph: Glyph, pen: Any) -> None:
     """Draw the glyph's contours and components into a fontTools segment pen."""
-    draw_points(glyph, PointToSegmentPen(pen))
+    adapter = PointToSegmentPen(pen)
+    for contour in glyph.contours:
+        if contour.closed and len(contour.nodes) == 1 and contour.segments[0].kind == SegmentKind.LINE:
+            pen.moveTo(contour.nodes[0].pos)  # a closed lone point, which the adapter would draw open
+            pen.closePath()
+        else:
+            draw_contour_points(contour, adapter)
+    for component in glyph.components:
+        pen.addComponent(component.base, component.transform)
 
 
 def draw_points(glyph: Glyph, point_pen: Any) -> None:
@@ -165,7 +173,7 @@ class ModelPointPen(AbstractPointPen):
         self._points = None
 
     def addComponent(self, baseGlyphName: str, transformation: Any, identifier: str | None = None, **kw):
-        self.components.append(Component(baseGlyphName, tuple(float(v) for v in transformation)))
+        self.components.append(Component(baseGlyphName, tuple(transformation)))
 
 
 class ModelPen(SegmentToPointPen):

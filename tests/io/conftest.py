@@ -1,7 +1,9 @@
-"""A UFO that uses every part of the format Glyphsmith promises to keep, written by ufoLib2 directly."""
+"""Fonts for the I/O tests: a UFO that uses every part of the format Glyphsmith promises to keep (written by
+ufoLib2 directly), and the real fonts of the round-trip tests (Debian fonts-dejavu-core, fonts-texgyre)."""
 
 import struct
 import zlib
+from pathlib import Path
 
 import pytest
 import ufoLib2
@@ -90,3 +92,25 @@ def rich_ufo(tmp_path):
     path = tmp_path / "Rich.ufo"
     font.save(path)
     return path
+
+
+DEJAVU = Path("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
+TEXGYRE_DIRS = [
+    Path("/usr/share/texmf/fonts/opentype/public/tex-gyre"),
+    Path("/usr/share/fonts/opentype/texgyre"),
+]
+
+
+@pytest.fixture(scope="session")
+def dejavu() -> Path:
+    if not DEJAVU.exists():
+        pytest.skip(f"{DEJAVU} missing (Debian package fonts-dejavu-core)")
+    return DEJAVU
+
+
+@pytest.fixture(scope="session")
+def texgyre_cff() -> Path:
+    for folder in TEXGYRE_DIRS:
+        if (folder / "texgyreheros-regular.otf").exists():
+            return folder / "texgyreheros-regular.otf"
+    pytest.skip("texgyreheros-regular.otf missing (Debian package fonts-texgyre)")

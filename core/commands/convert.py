@@ -1,0 +1,26 @@
+"""``glyphsmith convert INPUT -o OUTPUT``: formats from the extensions (.ufo/.otf/.ttf in, .ufo out)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from core.io import check_writable, open_font, save_font
+
+HELP = "convert a font: .ufo, .otf or .ttf in; .ufo out"
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("input", help="the font to read (.ufo, .otf, .ttf)")
+    parser.add_argument("-o", "--output", required=True, help="the font to write (.ufo)")
+
+
+def run(args: argparse.Namespace) -> int:
+    check_writable(args.output)
+    warnings: list[str] = []
+    font = open_font(args.input, warnings)
+    for message in warnings:
+        print(f"warning: {message}", file=sys.stderr)
+    save_font(font, args.output)
+    print(f"{args.output}: {len(font.glyphs)} glyphs")
+    return 0

@@ -1,0 +1,285 @@
+"""Draw the bundled sample font, resources/Sample.ufo: ``python resources/make_sample.py [OUTPUT.ufo]``.
+
+A small sans (caps A B C D E H I L O S, lower case a e n o, figures zero one, period, space, acute and a
+composite aacute) on a 1000-unit em: cap height 700, x height 500, 10 units of overshoot on round shapes.
+Outer contours run counter-clockwise, counters clockwise (the PostScript convention UFO follows). Round
+shapes are elliptic arcs drawn as cubics (one per quarter or less, control distance 4/3 tan(angle/4) of the
+radius); nodes where the outline turns without a corner come out smooth.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+
+from core.io.ufo import write_font
+from core.model import Anchor, Component, Font, FontInfo, Glyph
+from core.model.pens import ModelPen
+
+STROKE = 80  # stem and bowl thickness
+
+
+class Outline:
+    """Contours drawn with a fontTools segment pen that turns them into model contours."""
+
+    def __init__(self) -> None:
+        self.pen = ModelPen()
+
+    def polygon(self, *points: tuple[float, float]) -> Outline:
+        self.pen.moveTo(points[0])
+        for p in points[1:]:
+            self.pen.lineTo(p)
+        self.pen.closePath()
+        return self
+
+    def ring(self, cx: float, cy: float, rx: float, ry: float) -> Outline:
+        """A closed ellipse: counter-clockwise outer contour of a bowl (or clockwise with ry < 0)."""
+        start = (cx + rx, cy)
+        self.pen.moveTo(start)
+        self.arc(cx, cy, rx, ry, 0, 360)
+        self.pen.closePath()
+        return self
+
+    def arc(self, cx: float, cy: float, rx: float, ry: float, a0: float, a1: float) -> None:
+        """Continue the current contour along an elliptic arc from angle a0 to a1 (degrees)."""
+        pieces = max(1, math.ceil(abs(a1 - a0) / 90 - 1e-9))
+        step = math.radians(a1 - a0) / pieces
+        k = 4 / 3 * math.tan(step / 4)
+        t = math.radians(a0)
+        for _ in range(pieces):
+            t1 = t + step
+            p0 = (cx + rx * math.cos(t), cy + ry * math.sin(t))
+            p1 = (cx + rx * math.cos(t1), cy + ry * math.sin(t1))
+            h0 = (p0[0] - k * rx * math.sin(t), p0[1] + k * ry * math.cos(t))
+            h1 = (p1[0] + k * rx * math.sin(t1), p1[1] - k * ry * math.cos(t1))
+            self.pen.curveTo(_round(h0), _round(h1), _round(p1))
+            t = t1
+
+    def move(self, p: tuple[float, float]) -> None:
+        self.pen.moveTo(_round(p))
+
+    def line(self, p: tuple[float, float]) -> None:
+        self.pen.lineTo(_round(p))
+
+    def close(self) -> None:
+        self.pen.closePath()
+
+
+def _round(p: tuple[float, float]) -> tuple[float, float]:
+    return (round(p[0], 2), round(p[1], 2))
+
+
+def on_ellipse(cx: float, cy: float, rx: float, ry: float, degrees: float) -> tuple[float, float]:
+    t = math.radians(degrees)
+    return (cx + rx * math.cos(t), cy + ry * math.sin(t))
+
+
+def angle_at_height(cy: float, ry: float, y: float, left: bool) -> float:
+    a = math.degrees(math.asin((y - cy) / ry))
+    return 180 - a if left else a
+
+
+def glyph(name: str, width: float, outline: Outline | None = None, unicode: int | None = None) -> Glyph:
+    g = Glyph(name, [unicode] if unicode is not None else [], width)
+    if outline is not None:
+        g.contours, g.components = outline.pen.contours, outline.pen.components
+    return g
+
+
+def letter_a() -> Outline:
+    return (
+        Outline()
+        .polygon((20, 0), (110, 0), (170, 200), (430, 200), (490, 0), (580, 0), (345, 700), (255, 700))
+        .polygon((195, 280), (300, 610), (405, 280))
+    )
+
+
+def letter_b() -> Outline:
+    o = Outline()
+    o.move((90, 0))
+    o.line((360, 0))
+    o.arc(360, 185, 190, 185, -90, 90)
+    o.line((340, 370))
+    o.arc(340, 535, 165, 165, -90, 90)
+    o.line((90, 700))
+    o.close()
+    o.move((170, 450))
+    o.line((170, 620))
+    o.line((340, 620))
+    o.arc(340, 535, 85, 85, 90, -90)
+    o.close()
+    o.move((170, 80))
+    o.line((170, 290))
+    o.line((360, 290))
+    o.arc(360, 185, 110, 105, 90, -90)
+    o.close()
+    return o
+
+
+def letter_c() -> Outline:
+    cx, cy, rx, ry = 370, 350, 310, 360
+    o = Outline()
+    o.move(on_ellipse(cx, cy, rx, ry, 40))
+    o.arc(cx, cy, rx, ry, 40, 320)
+    o.line(on_ellipse(cx, cy, rx - STROKE, ry - STROKE, 320))
+    o.arc(cx, cy, rx - STROKE, ry - STROKE, 320, 40)
+    o.close()
+    return o
+
+
+def letter_d() -> Outline:
+    o = Outline()
+    o.move((90, 0))
+    o.line((330, 0))
+    o.arc(330, 350, 300, 350, -90, 90)
+    o.line((90, 700))
+    o.close()
+    o.move((170, 80))
+    o.line((170, 620))
+    o.line((330, 620))
+    o.arc(330, 350, 220, 270, 90, -90)
+    o.close()
+    return o
+
+
+def letter_e_cap() -> Outline:
+    return Outline().polygon(
+        (90, 0), (530, 0), (530, 80), (170, 80), (170, 320), (480, 320), (480, 400), (170, 400),
+        (170, 620), (520, 620), (520, 700), (90, 700),
+    )  # fmt: skip
+
+
+def letter_h() -> Outline:
+    return Outline().polygon(
+        (90, 0), (170, 0), (170, 320), (490, 320), (490, 0), (570, 0), (570, 700), (490, 700),
+        (490, 400), (170, 400), (170, 700), (90, 700),
+    )  # fmt: skip
+
+
+def letter_s() -> Outline:
+    """Two bowls joined where the top bowl's outer edge runs on as the bottom bowl's inner edge."""
+    top, bottom = (300, 510, 220, 200), (300, 190, 240, 200)
+    o = Outline()
+    o.move(on_ellipse(*top, 30))
+    o.arc(*top, 30, 270)
+    o.arc(bottom[0], bottom[1], bottom[2] - STROKE, bottom[3] - STROKE, 90, -150)
+    o.line(on_ellipse(*bottom, -150))
+    o.arc(*bottom, -150, 90)
+    o.arc(top[0], top[1], top[2] - STROKE, top[3] - STROKE, 270, 30)
+    o.close()
+    return o
+
+
+def letter_o(cx: float, cy: float, rx: float, ry: float, stroke_x: float = STROKE) -> Outline:
+    return Outline().ring(cx, cy, rx, ry).ring(cx, cy, rx - stroke_x, -(ry - STROKE))
+
+
+def letter_e() -> Outline:
+    cx, cy, rx, ry = 280, 250, 230, 260
+    irx, iry = rx - STROKE, ry - STROKE
+    bar_bottom, bar_top = 230, 300
+    o = Outline()
+    start = angle_at_height(cy, ry, bar_bottom, left=False)
+    o.move(on_ellipse(cx, cy, rx, ry, start))
+    o.arc(cx, cy, rx, ry, start, 320)
+    o.line(on_ellipse(cx, cy, irx, iry, 320))
+    o.arc(cx, cy, irx, iry, 320, angle_at_height(cy, iry, bar_bottom, left=True))
+    o.close()
+    left, right = (angle_at_height(cy, iry, bar_top, left=side) for side in (True, False))
+    o.move(on_ellipse(cx, cy, irx, iry, left))
+    o.arc(cx, cy, irx, iry, left, right)
+    o.close()
+    return o
+
+
+def letter_n() -> Outline:
+    o = Outline()
+    o.move((80, 0))
+    o.line((160, 0))
+    o.line((160, 360))
+    o.pen.curveTo((190, 415), (240, 440), (290, 440))
+    o.pen.curveTo((360, 440), (390, 400), (390, 330))
+    o.line((390, 0))
+    o.line((470, 0))
+    o.line((470, 340))
+    o.pen.curveTo((470, 455), (410, 515), (315, 515))
+    o.pen.curveTo((245, 515), (195, 485), (160, 435))
+    o.line((160, 500))
+    o.line((80, 500))
+    o.close()
+    return o
+
+
+def build() -> Font:
+    info = FontInfo(
+        family_name="Glyphsmith Sample",
+        style_name="Regular",
+        units_per_em=1000,
+        ascender=750,
+        descender=-250,
+        x_height=500,
+        cap_height=700,
+        extra={
+            "copyright": "Drawn by the Glyphsmith project; public domain.",
+            "openTypeOS2WeightClass": 400,
+            "guidelines": [{"y": 350, "name": "middle"}],
+        },
+    )
+    font = Font(info=info)
+    glyphs = [
+        glyph("space", 250, unicode=0x20),
+        glyph("A", 600, letter_a(), 0x41),
+        glyph("B", 600, letter_b(), 0x42),
+        glyph("C", 680, letter_c(), 0x43),
+        glyph("D", 680, letter_d(), 0x44),
+        glyph("E", 580, letter_e_cap(), 0x45),
+        glyph("H", 660, letter_h(), 0x48),
+        glyph("I", 260, Outline().polygon((90, 0), (170, 0), (170, 700), (90, 700)), 0x49),
+        glyph(
+            "L", 560, Outline().polygon((90, 0), (520, 0), (520, 80), (170, 80), (170, 700), (90, 700)), 0x4C
+        ),
+        glyph("O", 740, letter_o(370, 350, 320, 360), 0x4F),
+        glyph("S", 600, letter_s(), 0x53),
+        glyph("a", 560, _letter_a_lower(), 0x61),
+        glyph("e", 560, letter_e(), 0x65),
+        glyph("n", 550, letter_n(), 0x6E),
+        glyph("o", 560, letter_o(280, 250, 230, 260), 0x6F),
+        glyph("zero", 600, letter_o(300, 350, 240, 360), 0x30),
+        glyph(
+            "one",
+            600,
+            Outline().polygon((260, 0), (340, 0), (340, 700), (280, 700), (140, 590), (170, 540), (260, 610)),
+            0x31,
+        ),
+        glyph("period", 240, Outline().ring(120, 50, 50, 50), 0x2E),
+        glyph("acute", 300, Outline().polygon((120, 560), (190, 560), (280, 720), (190, 720)), 0xB4),
+    ]
+    for g in glyphs:
+        font.add_glyph(g)
+    aacute = Glyph(
+        "aacute", [0xE1], 560, components=[Component("a"), Component("acute", (1, 0, 0, 1, 110, 0))]
+    )
+    font.add_glyph(aacute)
+    for name, x, y in [("A", 300, 700), ("a", 280, 500), ("e", 280, 500), ("o", 280, 500)]:
+        font.glyphs[name].anchors.append(Anchor("top", x, y))
+    font.groups = {"public.kern1.round": ["O", "C", "D"], "public.kern2.round": ["O", "C"]}
+    font.kerning = {("A", "public.kern2.round"): -30, ("public.kern1.round", "A"): -30, ("L", "O"): -20}
+    return font
+
+
+def _letter_a_lower() -> Outline:
+    """A single-storey a: a bowl and a stem on its right."""
+    o = Outline().ring(250, 250, 200, 260).ring(250, 250, 120, -180)
+    return o.polygon((400, 0), (480, 0), (480, 500), (400, 500))
+
+
+def main(argv: list[str]) -> int:
+    out = Path(argv[0]) if argv else Path(__file__).with_name("Sample.ufo")
+    write_font(build(), out)
+    print(f"{out}: {len(build().glyphs)} glyphs")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
