@@ -2,12 +2,12 @@
 
 Every kind offers point/derivative/curvature (vectorised), split, bounds, extrema, nearest, flatten and
 to_cubics/to_quadratics with a measured geometric error. Batched versions for many curves at once:
-``flatten_curves``, ``flatten_contour``, ``curves_to_cubics``, ``curves_to_quadratics``.
+``flatten_curves``, ``flatten_contour(s)``, ``curves_to_cubics``, ``curves_to_quadratics``.
 """
 
 from core.geometry.convert import curves_to_cubics, curves_to_quadratics
 from core.geometry.curves import BernsteinCurve, Bezier, Curve, Line, RationalBezier
-from core.geometry.flatten import flatten_contour, flatten_curves
+from core.geometry.flatten import flatten_contour, flatten_contours, flatten_curves
 from core.geometry.measure import arc_length, hausdorff
 
 __all__ = [
@@ -20,6 +20,7 @@ __all__ = [
     "curves_to_cubics",
     "curves_to_quadratics",
     "flatten_contour",
+    "flatten_contours",
     "flatten_curves",
     "hausdorff",
 ]

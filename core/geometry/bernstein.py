@@ -116,3 +116,24 @@ def power_matrix(n: int) -> np.ndarray:
         for k in range(i, n + 1):
             m[k, i] = comb(n, i) * comb(n - i, k - i) * (-1) ** (k - i)
     return m
+
+
+def pieces(ctrl: np.ndarray, k: int) -> np.ndarray:
+    """Homogeneous control points of the k equal-parameter pieces of each curve: (M * k, n+1, 3).
+
+    Piece j over [a, b] has control points given by the blossom b[a^(n-i), b^i] (Farin (3.12)), i.e. de
+    Casteljau with parameter a for the first n-i steps and b for the remaining i.
+    """
+    m, n1, _ = ctrl.shape
+    n = n1 - 1
+    lo = np.tile(np.arange(k) / k, m)[:, None]
+    hi = np.tile(np.arange(1, k + 1) / k, m)[:, None]
+    base = np.repeat(ctrl, k, axis=0)
+    out = np.empty_like(base)
+    for i in range(n + 1):
+        work = base.copy()
+        for r in range(n):
+            t = lo if r < n - i else hi
+            work = (1.0 - t[:, :, None]) * work[:, :-1] + t[:, :, None] * work[:, 1:]
+        out[:, i] = work[:, 0]
+    return out

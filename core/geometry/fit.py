@@ -99,9 +99,12 @@ class Pieces:
 
     def measure(self, cp: np.ndarray, s: np.ndarray) -> np.ndarray:
         """Geometric distance between each piece and its approximant cp, measured both ways."""
-        s, before = self.correct(cp, s)
+        forward = np.full(s.shape, np.inf)
+        for _ in range(3):
+            s, before = self.correct(cp, s)
+            forward = np.minimum(forward, before)
         (c,) = _poly_eval(cp, s, 0)
-        forward = np.minimum(before, _norm(c - self.x))
+        forward = np.minimum(forward, _norm(c - self.x))
         p = len(self.a)
         s_ext = np.concatenate([np.zeros((p, 1)), s, np.ones((p, 1))], axis=1)
         t_ext = np.concatenate([self.a[:, None], self.t, self.b[:, None]], axis=1)
@@ -179,15 +182,20 @@ def fit_cubic(pc: Pieces) -> tuple[np.ndarray, np.ndarray]:
         j1 = b[..., 1] * (normal * pc.t0[:, None]).sum(axis=2)
         j2 = -b[..., 2] * (normal * pc.t1[:, None]).sum(axis=2)
         zero = np.zeros(len(alpha))
+        a11, a22 = (j1 * j1).sum(axis=1), (j2 * j2).sum(axis=1)
+        damp = 1e-3 * (a11 + a22)
         da, db = _solve2(
-            (j1 * j1).sum(axis=1),
+            a11 + damp,
             (j1 * j2).sum(axis=1),
-            (j2 * j2).sum(axis=1),
+            a22 + damp,
             -(j1 * r).sum(axis=1),
             -(j2 * r).sum(axis=1),
             (zero, zero),
         )
-        alpha, beta = np.clip(alpha + da, 0.0, limit), np.clip(beta + db, 0.0, limit)
+        # trust region: on nearly straight pieces the normal distance hardly depends on the handles
+        shrink = np.minimum(1.0, 0.2 * pc.length / np.maximum(np.hypot(da, db), 1e-300))
+        alpha = np.clip(alpha + shrink * da, 0.0, limit)
+        beta = np.clip(beta + shrink * db, 0.0, limit)
         cp = _ends(pc, alpha, beta)
     s, _ = pc.correct(cp, s)
     return cp, pc.measure(cp, s)
