@@ -52,38 +52,52 @@ def parameters(t) -> tuple[np.ndarray, bool]:
 
 
 def basis(n: int, t: np.ndarray) -> np.ndarray:
-    """Bernstein polynomials B_i^n(t) (Farin (4.1)) as an (N, n+1) array."""
-    i = np.arange(n + 1)
-    coeff = np.array([comb(n, k) for k in i], dtype=float)
-    tt = t[:, None]
-    return coeff * tt**i * (1.0 - tt) ** (n - i)
+    """Bernstein polynomials B_i^n(t) (Farin (4.1)) as an array of shape t.shape + (n+1,)."""
+    out = np.empty(t.shape + (n + 1,))
+    mt = 1.0 - t
+    tp, mp = [np.ones_like(t)], [np.ones_like(t)]
+    for _ in range(n):
+        tp.append(tp[-1] * t)
+        mp.append(mp[-1] * mt)
+    for i in range(n + 1):
+        out[..., i] = comb(n, i) * tp[i] * mp[n - i]
+    return out
 
 
-def evaluate(ctrl: np.ndarray, t: np.ndarray, order: int = 0, idx: np.ndarray | None = None) -> list:
-    """Points and derivatives up to ``order`` of rational Bézier curves.
+def polynomial(ctrl: np.ndarray, t: np.ndarray, order: int = 0, idx: np.ndarray | None = None) -> list:
+    """Values and derivatives up to ``order`` of polynomial Bézier curves (Farin (4.20)).
 
-    ``ctrl`` is (M, n+1, 3) homogeneous; ``idx`` picks the curve for each parameter (None: curve 0).
-    The homogeneous derivatives come from forward differences (Farin (4.20)); the projected ones from the
-    Leibniz rule on P = W x: x^(k) = (P^(k) - sum_j C(k,j) W^(j) x^(k-j)) / W (digest D§11.2).
-    Returns [x, x', ..., x^(order)], each (N, 2).
+    Three layouts: ctrl (n+1, c) with t of any shape; ctrl (P, n+1, c) with t (P, K), one curve per row;
+    ctrl (M, n+1, c) with t (N,) and idx (N,) picking the curve of each parameter.
+    Returns [b, b', ..., b^(order)], each t.shape + (c,).
     """
-    n = ctrl.shape[1] - 1
-    homog = []
+    n = ctrl.shape[-2] - 1
+    out = []
     diff = ctrl
     for r in range(order + 1):
         if r > n:
-            homog.append(np.zeros((len(t), 3)))
+            out.append(np.zeros(t.shape + ctrl.shape[-1:]))
             continue
         b = basis(n - r, t)
-        h = b @ diff[0] if idx is None else np.einsum("ni,nic->nc", b, diff[idx])
-        homog.append(h * perm(n, r) if r else h)
-        diff = np.diff(diff, axis=1)
-    w0 = homog[0][:, 2:3]
-    out = [homog[0][:, :2] / w0]
+        h = np.einsum("ni,nic->nc", b, diff[idx]) if idx is not None else b @ diff
+        out.append(h * perm(n, r) if r else h)
+        diff = diff[..., 1:, :] - diff[..., :-1, :]
+    return out
+
+
+def evaluate(ctrl: np.ndarray, t: np.ndarray, order: int = 0, idx: np.ndarray | None = None) -> list:
+    """Points and derivatives up to ``order`` of rational Bézier curves on homogeneous control points.
+
+    Layouts as in ``polynomial``. The projected derivatives come from the Leibniz rule on P = W x:
+    x^(k) = (P^(k) - sum_j C(k,j) W^(j) x^(k-j)) / W (digest D§11.2). Returns [x, x', ...].
+    """
+    homog = polynomial(ctrl, t, order, idx)
+    w0 = homog[0][..., 2:3]
+    out = [homog[0][..., :2] / w0]
     for k in range(1, order + 1):
-        acc = homog[k][:, :2].copy()
+        acc = homog[k][..., :2].copy()
         for j in range(1, k + 1):
-            acc -= comb(k, j) * homog[j][:, 2:3] * out[k - j]
+            acc -= comb(k, j) * homog[j][..., 2:3] * out[k - j]
         out.append(acc / w0)
     return out
 
@@ -137,3 +151,15 @@ def pieces(ctrl: np.ndarray, k: int) -> np.ndarray:
             work = (1.0 - t[:, :, None]) * work[:, :-1] + t[:, :, None] * work[:, 1:]
         out[:, i] = work[:, 0]
     return out
+
+
+def elevation_matrix(n: int, d: int) -> np.ndarray:
+    """The (d+1, n+1) matrix raising Bézier control points from degree n to d >= n (Farin (5.1))."""
+    m = np.eye(n + 1)
+    for k in range(n, d):
+        step = np.zeros((k + 2, k + 1))
+        i = np.arange(k + 2)
+        step[i[1:], i[1:] - 1] = i[1:] / (k + 1)
+        step[i[:-1], i[:-1]] = 1 - i[:-1] / (k + 1)
+        m = step @ m
+    return m

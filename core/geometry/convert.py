@@ -16,29 +16,49 @@ from core.geometry.fit import RELATIVE_FLOOR, Pieces, fit_curves
 from core.geometry.flatten import check_tolerance
 
 
-def _check_floor(curve, tol: float) -> None:
-    """Refuse a tolerance that rounding alone would exceed for a curve that has to be approximated."""
-    if tol < RELATIVE_FLOOR * curve.scale():
-        size = curve.scale()
+def _groups(curves: Sequence):
+    """Curves by degree: (degree, indices, stacked homogeneous points, rational mask)."""
+    by_size: dict[int, list[int]] = {}
+    for i, c in enumerate(curves):
+        by_size.setdefault(len(c.homogeneous), []).append(i)
+    for size, idx in by_size.items():
+        ctrl = np.stack([curves[i].homogeneous for i in idx])
+        w = ctrl[:, :, 2]
+        yield size - 1, np.array(idx), ctrl, w.max(axis=1) - w.min(axis=1) > 1e-14 * w.max(axis=1)
+
+
+def _check_floor(ctrl: np.ndarray, tol: float) -> None:
+    """Refuse a tolerance that rounding alone would exceed for curves that have to be approximated."""
+    pts = ctrl[:, :, :2] / ctrl[:, :, 2:]
+    size = float(np.abs(pts - pts[:, :1]).max()) if len(ctrl) else 0.0
+    if tol < RELATIVE_FLOOR * size:
         raise ValueError(f"max_error {tol:g} is below floating-point resolution for a curve of size {size:g}")
 
 
-def _elevated(curve, degree: int) -> np.ndarray:
-    h = curve.homogeneous
-    while len(h) - 1 < degree:
-        h = bernstein.elevate(h)
-    return h[:, :2] / h[:, 2:]
-
-
-def _fit_groups(curves: Sequence, todo: list[int], tol: float, degree: int, results: list) -> None:
-    by_degree: dict[int, list[int]] = {}
-    for i in todo:
-        _check_floor(curves[i], tol)
-        by_degree.setdefault(curves[i].degree, []).append(i)
-    for members in by_degree.values():
-        ctrl = np.stack([curves[i].homogeneous for i in members])
-        for i, res in zip(members, fit_curves(ctrl, tol, degree), strict=True):
-            results[i] = res
+def _convert(curves: Sequence, max_error: float, degree: int, cubic_route=None) -> list:
+    """Shared driver: exact elevation of low polynomial degrees, ``cubic_route`` for polynomial cubics
+    (when given), the fitter for everything else; batched by degree."""
+    tol = check_tolerance(max_error)
+    results: list = [None] * len(curves)
+    for n, idx, ctrl, rational in _groups(curves):
+        if n <= degree:
+            exact = ~rational
+            raised = bernstein.elevation_matrix(n, degree) @ (ctrl[exact, :, :2] / ctrl[exact, :, 2:])
+            for i, pts in zip(idx[exact], raised, strict=True):
+                results[i] = ([pts], 0.0)
+            idx, ctrl = idx[rational], ctrl[rational]
+        elif n == 3 and cubic_route is not None:
+            poly = ~rational
+            _check_floor(ctrl[poly], tol)
+            converted = cubic_route(list(ctrl[poly, :, :2] / ctrl[poly, :, 2:]), tol)
+            for i, res in zip(idx[poly], converted, strict=True):
+                results[i] = res
+            idx, ctrl = idx[rational], ctrl[rational]
+        if len(idx):
+            _check_floor(ctrl, tol)
+            for i, res in zip(idx, fit_curves(ctrl, tol, degree), strict=True):
+                results[i] = res
+    return results
 
 
 def curves_to_cubics(curves: Sequence, max_error: float) -> list[tuple[list[np.ndarray], float]]:
@@ -46,16 +66,7 @@ def curves_to_cubics(curves: Sequence, max_error: float) -> list[tuple[list[np.n
 
     Lines, polynomial quadratics and cubics are exact (error 0); the rest are fitted in one batch.
     """
-    tol = check_tolerance(max_error)
-    results: list = [None] * len(curves)
-    todo = []
-    for i, c in enumerate(curves):
-        if c.degree <= 3 and c.is_polynomial:
-            results[i] = ([_elevated(c, 3)], 0.0)
-        else:
-            todo.append(i)
-    _fit_groups(curves, todo, tol, 3, results)
-    return results
+    return _convert(curves, max_error, 3)
 
 
 def _spline_pieces(spline: list) -> np.ndarray:
@@ -120,21 +131,4 @@ def curves_to_quadratics(curves: Sequence, max_error: float) -> list[tuple[list[
     Lines and polynomial quadratics are exact; polynomial cubics go through cu2qu (D§13.5); the rest are
     fitted in one batch (conics: tangent-intersection parabolas, D§13.3).
     """
-    tol = check_tolerance(max_error)
-    results: list = [None] * len(curves)
-    todo, cubic_idx = [], []
-    for i, c in enumerate(curves):
-        if c.degree <= 2 and c.is_polynomial:
-            results[i] = ([_elevated(c, 2)], 0.0)
-        elif c.degree == 3 and c.is_polynomial:
-            cubic_idx.append(i)
-        else:
-            todo.append(i)
-    if cubic_idx:
-        for i in cubic_idx:
-            _check_floor(curves[i], tol)
-        converted = _cubics_to_quadratics([curves[i].points for i in cubic_idx], tol)
-        for i, res in zip(cubic_idx, converted, strict=True):
-            results[i] = res
-    _fit_groups(curves, todo, tol, 2, results)
-    return results
+    return _convert(curves, max_error, 2, _cubics_to_quadratics)

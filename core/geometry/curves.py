@@ -113,7 +113,7 @@ class BernsteinCurve:
     # --- evaluation -------------------------------------------------------------------------------
     def _evaluate(self, t, order: int) -> tuple[list, bool]:
         arr, scalar = bernstein.parameters(t)
-        return bernstein.evaluate(self._h[None], arr, order), scalar
+        return bernstein.evaluate(self._h, arr, order), scalar
 
     def point(self, t):
         """Point(s) at t: (2,) for a scalar t, (N, 2) for an array (rational de Casteljau, Farin (14.2))."""
@@ -139,12 +139,12 @@ class BernsteinCurve:
         return float(kappa[0]) if scalar else kappa
 
     def _curvature(self, t: np.ndarray) -> np.ndarray:
-        _, d1, d2 = bernstein.evaluate(self._h[None], t, 2)
+        _, d1, d2 = bernstein.evaluate(self._h, t, 2)
         speed = np.hypot(d1[:, 0], d1[:, 1])
         tiny = speed <= 1e-12 * self.scale()
         if np.any(tiny):
             nudged = np.where(t[tiny] < 0.5, t[tiny] + 1e-6, t[tiny] - 1e-6)
-            _, e1, e2 = bernstein.evaluate(self._h[None], nudged, 2)
+            _, e1, e2 = bernstein.evaluate(self._h, nudged, 2)
             d1[tiny], d2[tiny] = e1, e2
             speed[tiny] = np.hypot(e1[:, 0], e1[:, 1])
         cross = d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]
@@ -231,7 +231,7 @@ class BernsteinCurve:
         t_best, d_best = grid[best], np.sqrt(d2[np.arange(len(q)), best])
         t = t_best.copy()
         for _ in range(6):
-            x, d1, dd = bernstein.evaluate(self._h[None], t, 2)
+            x, d1, dd = bernstein.evaluate(self._h, t, 2)
             r = x - q
             g = (r * d1).sum(axis=1)
             h = (d1 * d1).sum(axis=1) + (r * dd).sum(axis=1)

@@ -35,23 +35,7 @@ def _cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
     return u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]
 
 
-def _poly_eval(cp: np.ndarray, s: np.ndarray, order: int) -> list:
-    """Points and derivatives of polynomial pieces cp (P, d+1, 2) at parameters s (P, K)."""
-    d = cp.shape[1] - 1
-    out = []
-    diff = cp
-    for r in range(order + 1):
-        if r > d:
-            out.append(np.zeros(s.shape + (2,)))
-            continue
-        b = bernstein.basis(d - r, s.ravel()).reshape(s.shape + (d - r + 1,))
-        scale = float(np.prod(np.arange(d - r + 1, d + 1))) if r else 1.0
-        out.append(np.einsum("pki,pic->pkc", b, diff) * scale)
-        diff = np.diff(diff, axis=1)
-    return out
-
-
-def _directions(x, d1, d2, chord, span, leaving: bool) -> np.ndarray:
+def _directions(d1, d2, chord, span, leaving: bool) -> np.ndarray:
     """Unit tangent directions at piece ends; a vanishing x' falls back to x'' (Farin footnote L1429)."""
     size = np.maximum(_norm(chord), 1e-300)
     use = d1 * span[:, None]
@@ -70,18 +54,16 @@ class Pieces:
     """Pieces [a, b] of curves in a homogeneous stack, with their ends, tangents and samples."""
 
     def __init__(self, ctrl: np.ndarray, cidx: np.ndarray, a: np.ndarray, b: np.ndarray):
-        self.ctrl, self.cidx, self.a, self.b = ctrl, cidx, a, b
-        p = len(a)
-        x, d1, d2 = bernstein.evaluate(ctrl, np.concatenate([a, b]), 2, np.concatenate([cidx, cidx]))
-        self.p0, self.p1 = x[:p], x[p:]
+        self.rows, self.a, self.b = ctrl[cidx], a, b
+        x, d1, d2 = bernstein.evaluate(self.rows, np.column_stack([a, b]), 2)
+        self.p0, self.p1 = x[:, 0], x[:, 1]
         chord = self.p1 - self.p0
         span = b - a
-        self.t0 = _directions(x[:p], d1[:p], d2[:p], chord, span, leaving=True)
-        self.t1 = _directions(x[p:], d1[p:], d2[p:], chord, span, leaving=False)
+        self.t0 = _directions(d1[:, 0], d2[:, 0], chord, span, leaving=True)
+        self.t1 = _directions(d1[:, 1], d2[:, 1], chord, span, leaving=False)
         u = np.arange(1, SAMPLES + 1) / (SAMPLES + 1)
         self.t = a[:, None] + span[:, None] * u
-        (xs,) = bernstein.evaluate(ctrl, self.t.ravel(), 0, np.repeat(cidx, SAMPLES))
-        self.x = xs.reshape(p, SAMPLES, 2)
+        (self.x,) = bernstein.evaluate(self.rows, self.t, 0)
         poly = np.concatenate([self.p0[:, None], self.x, self.p1[:, None]], axis=1)
         cum = np.cumsum(_norm(np.diff(poly, axis=1)), axis=1)
         self.length = cum[:, -1]
@@ -90,7 +72,7 @@ class Pieces:
 
     def correct(self, cp: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """One Newton step of the foot parameters s on the approximants; returns (s, |x - c(s)|)."""
-        c, c1, c2 = _poly_eval(cp, s, 2)
+        c, c1, c2 = bernstein.polynomial(cp, s, 2)
         r = c - self.x
         g = (r * c1).sum(axis=2)
         h = (c1 * c1).sum(axis=2) + (r * c2).sum(axis=2)
@@ -103,28 +85,25 @@ class Pieces:
         for _ in range(3):
             s, before = self.correct(cp, s)
             forward = np.minimum(forward, before)
-        (c,) = _poly_eval(cp, s, 0)
+        (c,) = bernstein.polynomial(cp, s, 0)
         forward = np.minimum(forward, _norm(c - self.x))
         p = len(self.a)
         s_ext = np.concatenate([np.zeros((p, 1)), s, np.ones((p, 1))], axis=1)
         t_ext = np.concatenate([self.a[:, None], self.t, self.b[:, None]], axis=1)
-        (y,) = _poly_eval(cp, (s_ext[:, 1:] + s_ext[:, :-1]) / 2, 0)
+        (y,) = bernstein.polynomial(cp, (s_ext[:, 1:] + s_ext[:, :-1]) / 2, 0)
         t = (t_ext[:, 1:] + t_ext[:, :-1]) / 2
-        y = y.reshape(-1, 2)
-        idx = np.repeat(self.cidx, SAMPLES + 1)
-        lo, hi = np.repeat(self.a, SAMPLES + 1), np.repeat(self.b, SAMPLES + 1)
-        t = t.ravel()
-        back = np.full(len(t), np.inf)
+        lo, hi = self.a[:, None], self.b[:, None]
+        back = np.full(t.shape, np.inf)
         for _ in range(2):
-            x, d1, d2 = bernstein.evaluate(self.ctrl, t, 2, idx)
+            x, d1, d2 = bernstein.evaluate(self.rows, t, 2)
             r = x - y
             back = np.minimum(back, _norm(r))
-            g = (r * d1).sum(axis=1)
-            h = (d1 * d1).sum(axis=1) + (r * d2).sum(axis=1)
+            g = (r * d1).sum(axis=2)
+            h = (d1 * d1).sum(axis=2) + (r * d2).sum(axis=2)
             step = np.where(h > 0, g / np.where(h > 0, h, 1.0), 0.0)
             t = np.clip(t - step, lo, hi)
-        (x,) = bernstein.evaluate(self.ctrl, t, 0, idx)
-        back = np.minimum(back, _norm(x - y)).reshape(p, SAMPLES + 1)
+        (x,) = bernstein.evaluate(self.rows, t, 0)
+        back = np.minimum(back, _norm(x - y))
         seq = np.zeros((p, 2 * SAMPLES + 3))
         seq[:, 1:-1:2] = back
         seq[:, 2:-1:2] = forward
@@ -159,7 +138,7 @@ def fit_cubic(pc: Pieces) -> tuple[np.ndarray, np.ndarray]:
     s = pc.s_chord
     limit = 2.0 * pc.length
     third = _norm(pc.p1 - pc.p0) / 3
-    b = bernstein.basis(3, s.ravel()).reshape(s.shape + (4,))
+    b = bernstein.basis(3, s)
     rest = pc.x - (b[..., 0] + b[..., 1])[..., None] * pc.p0[:, None]
     rest -= (b[..., 2] + b[..., 3])[..., None] * pc.p1[:, None]
     alpha, beta = _solve2(
@@ -174,11 +153,11 @@ def fit_cubic(pc: Pieces) -> tuple[np.ndarray, np.ndarray]:
     cp = _ends(pc, alpha, beta)
     for _ in range(3):
         s, _ = pc.correct(cp, s)
-        c, c1 = _poly_eval(cp, s, 1)
+        c, c1 = bernstein.polynomial(cp, s, 1)
         speed = np.maximum(_norm(c1), 1e-300)
         normal = np.stack([-c1[..., 1], c1[..., 0]], axis=2) / speed[..., None]
         r = ((c - pc.x) * normal).sum(axis=2)
-        b = bernstein.basis(3, s.ravel()).reshape(s.shape + (4,))
+        b = bernstein.basis(3, s)
         j1 = b[..., 1] * (normal * pc.t0[:, None]).sum(axis=2)
         j2 = -b[..., 2] * (normal * pc.t1[:, None]).sum(axis=2)
         zero = np.zeros(len(alpha))
@@ -258,14 +237,15 @@ def fit_curves(ctrl: np.ndarray, tol: float, degree: int) -> list[tuple[list[np.
             e = err[offset : offset + n]
             piece_cp = cp[offset : offset + n]
             offset += n
-            guess = len(_equalise(breaks[i], e, tol, order)) - 1
             if e.max() <= tol:
                 best[i] = (list(piece_cp), float(e.max()), n)
                 if n - 1 <= failed[i]:
                     continue
+                guess = len(_equalise(breaks[i], e, tol, order)) - 1
                 target = max(failed[i] + 1, min(n - 1, guess))
             else:
                 failed[i] = n
+                guess = len(_equalise(breaks[i], e, tol, order)) - 1
                 target = max(n + 1, guess)
                 if best[i] is not None and target >= best[i][2]:
                     continue

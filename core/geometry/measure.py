@@ -31,7 +31,7 @@ def arc_length(curve, pieces: int = 16) -> float:
         edges = np.linspace(0.0, 1.0, pieces + 1)
         half = (edges[1:] - edges[:-1])[:, None] / 2
         t = ((edges[:-1, None] + edges[1:, None]) / 2 + half * nodes).ravel()
-        _, d1 = bernstein.evaluate(curve.homogeneous[None], t, 1)
+        _, d1 = bernstein.evaluate(curve.homogeneous, t, 1)
         length = float((np.hypot(d1[:, 0], d1[:, 1]).reshape(pieces, 8) * weights * half).sum())
         if previous is not None and abs(length - previous) <= 1e-12 * max(length, 1e-300):
             return length
