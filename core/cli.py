@@ -14,7 +14,10 @@ import sys
 from core.errors import GlyphsmithError
 
 # name -> module; add one line per subcommand.
-SUBCOMMANDS: dict[str, str] = {}
+SUBCOMMANDS: dict[str, str] = {
+    "build": "core.commands.build",
+    "check": "core.commands.check",
+}
 
 
 def main(argv: list[str]) -> int:

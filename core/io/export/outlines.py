@@ -1,0 +1,238 @@
+"""Glyph outlines for a binary font: model glyph -> cleaned, oriented, format-ready pen commands.
+
+One pass per glyph, in this order, so each step sees what the previous one guarantees:
+
+1. draw the glyph with its components decomposed (TrueType keeps pure composites as references);
+2. close open contours and drop degenerate ones (fewer than three points, or no area), with a warning
+   naming the glyph;
+3. remove overlaps with skia-pathops, which also orients the result (outer contours clockwise for
+   TrueType, counter-clockwise for CFF); with ``keep_overlaps`` the glyph keeps its fill as drawn and is
+   only turned as a whole to the format's direction;
+4. for TrueType, cubics become quadratic splines with fontTools' cu2qu within ``max_error``.
+
+Coordinates are rounded to integers when the table is written (T2CharStringPen, TTGlyphPen), which moves
+any point of the outline by at most sqrt(2)/2 units; ``ROUNDING_ERROR`` states that bound.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+
+import pathops
+from fontTools.pens.areaPen import AreaPen
+from fontTools.pens.boundsPen import ControlBoundsPen
+from fontTools.pens.cu2quPen import Cu2QuPen
+from fontTools.pens.recordingPen import DecomposingRecordingPen, RecordingPen
+from fontTools.pens.reverseContourPen import ReverseContourPen
+
+from core.model import Glyph
+from core.model.pens import draw_glyph
+
+ROUNDING_ERROR = math.sqrt(2) / 2
+# A contour enclosing less than this many square font units has no visible area.
+MIN_AREA = 1e-3
+
+Ops = list[tuple[str, tuple]]
+Transform = tuple[float, float, float, float, float, float]
+
+
+@dataclass(slots=True)
+class Outline:
+    """A glyph ready for one table: closed contours as pen commands, or references to other glyphs."""
+
+    contours: list[Ops] = field(default_factory=list)
+    components: list[tuple[str, Transform]] = field(default_factory=list)
+
+    def draw(self, pen) -> None:
+        for ops in self.contours:
+            for op, args in ops:
+                getattr(pen, op)(*args)
+        for base, transform in self.components:
+            pen.addComponent(base, transform)
+
+
+class ModelGlyphSet(Mapping):
+    """The font's glyphs as a fontTools glyph set (objects with ``draw(pen)``), for decomposition."""
+
+    def __init__(self, glyphs: Mapping[str, Glyph]):
+        self._glyphs = glyphs
+
+    def __getitem__(self, name: str):
+        glyph = self._glyphs[name]
+        return _Drawable(glyph)
+
+    def __iter__(self):
+        return iter(self._glyphs)
+
+    def __len__(self) -> int:
+        return len(self._glyphs)
+
+
+@dataclass(slots=True)
+class _Drawable:
+    glyph: Glyph
+
+    def draw(self, pen) -> None:
+        draw_glyph(self.glyph, pen)
+
+
+def split_contours(ops: Ops) -> list[Ops]:
+    contours: list[Ops] = []
+    for op, args in ops:
+        if op == "moveTo":
+            contours.append([])
+        if op == "addComponent" or not contours:
+            continue
+        contours[-1].append((op, args))
+    return contours
+
+
+def _close(ops: Ops) -> Ops:
+    """The contour with its last command a ``closePath`` (an open contour gets its closing line)."""
+    if ops and ops[-1][0] in ("closePath", "endPath"):
+        ops = ops[:-1]
+    return [*ops, ("closePath", ())]
+
+
+def _replay(ops: Ops, pen) -> None:
+    for op, args in ops:
+        getattr(pen, op)(*args)
+
+
+def _area(ops: Ops) -> float:
+    """Signed area (positive = counter-clockwise in y-up font coordinates)."""
+    pen = AreaPen()
+    _replay(ops, pen)
+    return pen.value
+
+
+def _points(ops: Ops) -> int:
+    return sum(len(args) for op, args in ops if op != "closePath")
+
+
+def encloses_area(ops: Ops) -> bool:
+    """Whether the contour fills any area: its signed area, or for a zero net area (a bow tie), its
+    filled area after pathops resolves the crossing."""
+    if abs(_area(ops)) >= MIN_AREA:
+        return True
+    path = pathops.Path()
+    _replay(ops, path.getPen())
+    return abs(pathops.simplify(path, fix_winding=True).area) >= MIN_AREA
+
+
+def _reverse(ops: Ops) -> Ops:
+    rec = RecordingPen()
+    _replay(ops, ReverseContourPen(rec))
+    return rec.value
+
+
+def orient_as_drawn(contours: list[Ops], clockwise: bool) -> list[Ops]:
+    """All contours reversed together when the glyph's net area runs against the format's direction.
+
+    Reversing every contour keeps the non-zero fill exactly as drawn, overlaps included; turning
+    contours one by one could not (a contour inside another may be an overlap or a counter, and only its
+    direction says which). ``glyphsmith check`` reports contours whose own direction looks wrong.
+    """
+    net = sum(_area(ops) for ops in contours)
+    if (net < 0) == clockwise:
+        return contours
+    return [_reverse(ops) for ops in contours]
+
+
+def remove_overlaps(contours: list[Ops], clockwise: bool) -> list[Ops]:
+    """The union of the contours under the non-zero rule, oriented (skia-pathops ``simplify``)."""
+    path = pathops.Path()
+    pen = path.getPen()
+    for ops in contours:
+        _replay(ops, pen)
+    path.simplify(fix_winding=True, keep_starting_points=True, clockwise=clockwise)
+    rec = RecordingPen()
+    path.draw(rec)
+    return split_contours(rec.value)
+
+
+def to_quadratic(ops: Ops, max_error: float) -> Ops:
+    """Cubics replaced by quadratic splines within ``max_error`` font units (fontTools cu2qu)."""
+    rec = RecordingPen()
+    _replay(ops, Cu2QuPen(rec, max_error, reverse_direction=False, all_quadratic=True))
+    return rec.value
+
+
+def _is_flipped(transform: Transform) -> bool:
+    a, b, c, d = transform[:4]
+    return a * d - b * c < 0
+
+
+def _fits_f2dot14(transform: Transform) -> bool:
+    return all(-2.0 <= v < 2.0 for v in transform[:4])
+
+
+def _stays_composite(glyph: Glyph, glyph_set: ModelGlyphSet, *, truetype: bool, keep_overlaps: bool) -> bool:
+    """Whether a TrueType glyph keeps its components as references rather than being decomposed.
+
+    Only glyphs made of components alone, unflipped (a flip would reverse the contours' direction) and
+    with transforms that fit F2Dot14; unless overlaps are kept, the components' control boxes must also be
+    disjoint, so that there is no overlap a reference would hide from overlap removal.
+    """
+    comps = glyph.components
+    if not (truetype and comps and not glyph.contours):
+        return False
+    if not all(_fits_f2dot14(c.transform) and not _is_flipped(c.transform) for c in comps):
+        return False
+    if keep_overlaps:
+        return True
+    boxes = []
+    for c in comps:
+        rec = DecomposingRecordingPen(glyph_set)
+        rec.addComponent(c.base, c.transform)
+        pen = ControlBoundsPen(None)
+        rec.replay(pen)
+        if pen.bounds is not None:
+            boxes.append(pen.bounds)
+    return not any(
+        a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+        for i, a in enumerate(boxes)
+        for b in boxes[i + 1 :]
+    )
+
+
+def glyph_outline(
+    glyph: Glyph,
+    glyphs: Mapping[str, Glyph],
+    *,
+    truetype: bool,
+    max_error: float,
+    keep_overlaps: bool,
+    warn: Callable[[str], None],
+) -> Outline:
+    """The glyph's outline for a CFF (``truetype=False``) or glyf table; ``glyphs`` resolves components.
+
+    Components must already be valid (bases exist, no cycles): see ``build.valid_components``.
+    """
+    glyph_set = ModelGlyphSet(glyphs)
+    if _stays_composite(glyph, glyph_set, truetype=truetype, keep_overlaps=keep_overlaps):
+        return Outline(components=[(c.base, tuple(c.transform)) for c in glyph.components])
+    rec = DecomposingRecordingPen(glyph_set)
+    draw_glyph(glyph, rec)
+    contours = []
+    for ops in split_contours(rec.value):
+        if ops[-1][0] != "closePath":
+            warn(f"glyph {glyph.name!r}: open contour closed for export")
+        ops = _close(ops)
+        if _points(ops) < 3 or not encloses_area(ops):
+            warn(f"glyph {glyph.name!r}: degenerate contour (no area) dropped")
+            continue
+        contours.append(ops)
+    if not keep_overlaps and contours:
+        try:
+            contours = remove_overlaps(contours, clockwise=truetype)
+        except pathops.PathOpsError as exc:
+            warn(f"glyph {glyph.name!r}: overlaps kept, skia-pathops failed ({exc})")
+            contours = orient_as_drawn(contours, clockwise=truetype)
+    else:
+        contours = orient_as_drawn(contours, clockwise=truetype)
+    if truetype:
+        contours = [to_quadratic(ops, max_error) for ops in contours]
+    return Outline(contours=contours)
