@@ -17,6 +17,8 @@ from core.errors import GlyphsmithError
 SUBCOMMANDS: dict[str, str] = {
     "convert": "core.commands.convert",
     "info": "core.commands.info",
+    "build": "core.commands.build",
+    "check": "core.commands.check",
 }
 
 
