@@ -1,0 +1,13 @@
+"""A-splines: Bajaj-Xu regular algebraic splines (seed: Bajaj & Xu, "Regular algebraic curve segments
+(III)", CAGD 18 (2001); digest 03 with its corrections).
+
+Why a package of its own rather than ``core/splines/aspline``: the scheme is implicit (a net of
+Bernstein coefficients in a cell per edge), not a parametric spline of the Sarfraz kind, and the
+contour builder in ``core.splines`` dispatches to it like any other segment kind; keeping it
+apart keeps the import direction one way (splines -> aspline -> geometry).
+
+Modules: ``bernstein`` (tensor BB nets), ``cell`` (cells, edge data), ``parallelogram`` (Thms
+4.1-4.4), ``rectangle`` (Thms 5.1-5.2), ``families`` (the table of the six families), ``rational``
+(exact rational Bezier form when min(m, n) = 1), ``implicit`` ((2,2) evaluation and subdivision
+display).
+"""
