@@ -42,9 +42,9 @@ def lam_from_weight(w: float) -> float:
     return 0.5 + w / (2 * np.sqrt(w * w - 1))
 
 
-def _cone(cell: Cell, edge: EdgeData) -> tuple[np.ndarray, np.ndarray]:
+def cone(cell: Cell, edge: EdgeData) -> tuple[np.ndarray, np.ndarray]:
     """(alpha_1, beta_1) of both end tangents; Thms 4.2 and 4.4 need beta >= alpha >= 0 at both ends
-    (the tangents inside the cell's cone on the p2 side)."""
+    (the tangents inside the cell's cone on the p2 side). delta, gamma = alpha/beta at each end."""
     da, db = cell.decompose(edge.t0), cell.decompose(edge.t1)
     tol = 1e-12
     for d in (da, db):
@@ -58,7 +58,7 @@ def thm42(edge: EdgeData, b02: float, height: float) -> tuple[np.ndarray, Cell]:
     if not b02 < 0:
         raise ValueError(f"Thm 4.2 needs b02 < 0, got {b02}")
     cell = skew_cell(edge, height)
-    da, db = _cone(cell, edge)
+    da, db = cone(cell, edge)
     delta, gamma = da[0] / da[1], db[0] / db[1]
     return np.array([[0.0, -0.5 * delta, b02], [1.0, -0.5 * gamma * b02, 0.0]]), cell
 
@@ -92,7 +92,7 @@ def thm44_basis(edge: EdgeData, height: float) -> tuple[np.ndarray, np.ndarray, 
     (4.16); b10, b12 solve the two G2 conditions (3.6) at the ends directly (the digest's advice: the
     printed (4.17)/(4.18) hold only when alpha_1(a) alpha_1(b) = 0)."""
     cell = skew_cell(edge, height)
-    da, db = _cone(cell, edge)
+    da, db = cone(cell, edge)
     delta, gamma = da[0] / da[1], db[0] / db[1]
     ca = _curvature_uv(cell, edge.t0, edge.k0)
     cb = _curvature_uv(cell, edge.t1, edge.k1)

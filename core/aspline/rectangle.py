@@ -35,8 +35,13 @@ def thm51(edge: EdgeData, b11: float, eps: float) -> tuple[np.ndarray, Cell]:
         raise DegenerateEdge("Thm 5.1 needs a convex edge (alpha > 0 > beta)")
     if not b11 < thm51_limit(alpha, beta):
         raise ValueError(f"Thm 5.1 needs b11 < b11* = {thm51_limit(alpha, beta)}, got {b11}")
+    return thm51_net(alpha, beta, b11), cell
+
+
+def thm51_net(alpha: float, beta: float, b11: float) -> np.ndarray:
+    """(5.1)-(5.2): the net of Thm 5.1 for slopes alpha > 0 > beta."""
     b20 = -alpha / beta
-    return np.array([[1.0, -1.0], [2 * alpha - b11, b11], [b20, -b20]]), cell
+    return np.array([[1.0, -1.0], [2 * alpha - b11, b11], [b20, -b20]])
 
 
 def thm52_net(alpha: float, beta: float, b20: float) -> np.ndarray:

@@ -25,13 +25,21 @@ class NodeType(StrEnum):
 
 
 class SegmentKind(StrEnum):
-    """Kinds of segment between two nodes. Open to more (A-splines)."""
+    """Kinds of segment between two nodes.
+
+    ``aspline``: a Bajaj-Xu regular algebraic piece (core.aspline.segment documents its data):
+    handles = one point on each end tangent line, params = {"family": theorem number 4.1 ... 5.2,
+    the family's free parameter ("lam", "b02", "b11" or "b20"), its cell size ("eps" rectangle
+    half-width or "height" of a skew parallelogram, when the family has one), and for the G2
+    families "k0", "k1" (signed end curvatures)}.
+    """
 
     LINE = "line"
     CUBIC = "cubic"
     QUADRATIC = "quadratic"
     CONIC = "conic"
     RATIONAL_CUBIC = "rational_cubic"
+    ASPLINE = "aspline"
 
 
 @dataclass(slots=True)
