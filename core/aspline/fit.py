@@ -135,7 +135,8 @@ def tangents(verts: np.ndarray, closed: bool, corners: np.ndarray, corner_angle:
     nxt = np.roll(verts, -1, axis=0) - verts
     e_out = nxt / np.hypot(*nxt.T)[:, None]
     e_in = np.roll(e_out, 1, axis=0)
-    turn = np.degrees(np.abs(np.arctan2(np.cross(e_in, e_out), np.einsum("ij,ij->i", e_in, e_out))))
+    sin = e_in[:, 0] * e_out[:, 1] - e_in[:, 1] * e_out[:, 0]
+    turn = np.degrees(np.abs(np.arctan2(sin, np.einsum("ij,ij->i", e_in, e_out))))
     corner = corners | (turn > min(corner_angle, REVERSAL_ANGLE))
     if not closed:
         corner[[0, -1]] = True
