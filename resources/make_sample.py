@@ -2,9 +2,12 @@
 
 A small sans (caps A B C D E H I L O S, lower case a e n o, figures zero one, period, space, acute and a
 composite aacute) on a 1000-unit em: cap height 700, x height 500, 10 units of overshoot on round shapes.
-Outer contours run counter-clockwise, counters clockwise (the PostScript convention UFO follows). Round
-shapes are elliptic arcs drawn as cubics (one per quarter or less, control distance 4/3 tan(angle/4) of the
-radius); nodes where the outline turns without a corner come out smooth.
+Outer contours run counter-clockwise, counters clockwise (the PostScript convention UFO follows).
+
+It shows every segment kind: lines; exact elliptic arcs as conics (O o zero period C e S); cubic arcs (B D,
+control distance 4/3 tan(angle/4) of the radius); rational cubics with hand-set handles and shape parameters
+(the shoulders of n); and rational cubics whose tangents come from a spline scheme (the bowl of a: C2
+global, Sarfraz ch.3). Nodes where the outline turns without a corner are smooth.
 """
 
 from __future__ import annotations
@@ -14,60 +17,116 @@ import sys
 from pathlib import Path
 
 from core.io.ufo import write_font
-from core.model import Anchor, Component, Font, FontInfo, Glyph
-from core.model.pens import ModelPen
+from core.model import Anchor, Component, Contour, Font, FontInfo, Glyph, Node, NodeType, Segment, SegmentKind
+from core.model.contour import Point
 
 STROKE = 80  # stem and bowl thickness
 
 
 class Outline:
-    """Contours drawn with a fontTools segment pen that turns them into model contours."""
+    """Contours built segment by segment, as the designer means them (nodes, segment kinds, parameters)."""
 
     def __init__(self) -> None:
-        self.pen = ModelPen()
+        self.contours: list[Contour] = []
+        self._nodes: list[Node] = []
+        self._segments: list[Segment] = []
 
-    def polygon(self, *points: tuple[float, float]) -> Outline:
-        self.pen.moveTo(points[0])
-        for p in points[1:]:
-            self.pen.lineTo(p)
-        self.pen.closePath()
-        return self
+    def move(self, p: Point) -> None:
+        self._nodes, self._segments = [Node(*_round(p))], []
 
-    def ring(self, cx: float, cy: float, rx: float, ry: float) -> Outline:
-        """A closed ellipse: counter-clockwise outer contour of a bowl (or clockwise with ry < 0)."""
-        start = (cx + rx, cy)
-        self.pen.moveTo(start)
-        self.arc(cx, cy, rx, ry, 0, 360)
-        self.pen.closePath()
-        return self
+    def _to(self, p: Point, segment: Segment, node_type: NodeType = NodeType.CORNER) -> None:
+        self._segments.append(segment)
+        self._nodes.append(Node(*_round(p), node_type))
+
+    def line(self, p: Point) -> None:
+        self._to(p, Segment())
+
+    def cubic(self, h0: Point, h1: Point, p: Point) -> None:
+        self._to(p, Segment(SegmentKind.CUBIC, [_round(h0), _round(h1)]))
+
+    def rational(self, h0: Point, h1: Point, p: Point, v: float, w: float) -> None:
+        """A rational cubic with hand-set handles; v = w = 3 is the cubic, larger v, w pull to the handles."""
+        self._to(p, Segment(SegmentKind.RATIONAL_CUBIC, [_round(h0), _round(h1)], {"v": v, "w": w}))
 
     def arc(self, cx: float, cy: float, rx: float, ry: float, a0: float, a1: float) -> None:
-        """Continue the current contour along an elliptic arc from angle a0 to a1 (degrees)."""
+        """Elliptic arc from angle a0 to a1 (degrees) as conics of at most 90 degrees each: apex where the end
+        tangents meet, weight cos(half the angle) (an affine image of a circular arc, Farin §12.5)."""
+        pieces = max(1, math.ceil(abs(a1 - a0) / 90 - 1e-9))
+        step = (a1 - a0) / pieces
+        for k in range(pieces):
+            mid, half = math.radians(a0 + (k + 0.5) * step), math.radians(step / 2)
+            apex = (cx + rx * math.cos(mid) / math.cos(half), cy + ry * math.sin(mid) / math.cos(half))
+            segment = Segment(SegmentKind.CONIC, [_round(apex)], {"weight": math.cos(half)})
+            self._to(on_ellipse(cx, cy, rx, ry, a0 + (k + 1) * step), segment)
+
+    def cubic_arc(self, cx: float, cy: float, rx: float, ry: float, a0: float, a1: float) -> None:
+        """Elliptic arc from angle a0 to a1 (degrees) as cubics of at most 90 degrees each."""
         pieces = max(1, math.ceil(abs(a1 - a0) / 90 - 1e-9))
         step = math.radians(a1 - a0) / pieces
         k = 4 / 3 * math.tan(step / 4)
         t = math.radians(a0)
         for _ in range(pieces):
             t1 = t + step
-            p0 = (cx + rx * math.cos(t), cy + ry * math.sin(t))
-            p1 = (cx + rx * math.cos(t1), cy + ry * math.sin(t1))
+            p0, p1 = on_ellipse(cx, cy, rx, ry, math.degrees(t)), on_ellipse(cx, cy, rx, ry, math.degrees(t1))
             h0 = (p0[0] - k * rx * math.sin(t), p0[1] + k * ry * math.cos(t))
             h1 = (p1[0] + k * rx * math.sin(t1), p1[1] - k * ry * math.cos(t1))
-            self.pen.curveTo(_round(h0), _round(h1), _round(p1))
+            self.cubic(h0, h1, p1)
             t = t1
 
-    def move(self, p: tuple[float, float]) -> None:
-        self.pen.moveTo(_round(p))
+    def spline_ring(self, cx: float, cy: float, rx: float, ry: float, **params: str) -> Outline:
+        """Four smooth nodes at the ellipse's extremes joined by rational cubics whose tangents the contour's
+        spline scheme estimates (``params``: core.splines.parameters)."""
+        self.move((cx + rx, cy))
+        for degrees in (90, 180, 270, 360):
+            self._to(
+                on_ellipse(cx, cy, rx, ry, degrees), Segment(SegmentKind.RATIONAL_CUBIC), NodeType.SMOOTH
+            )
+        self._nodes[0].type = NodeType.SMOOTH
+        return self.close(**params)
 
-    def line(self, p: tuple[float, float]) -> None:
-        self.pen.lineTo(_round(p))
+    def close(self, **params: str) -> Outline:
+        """Close the contour (a last node back on the first merges into it); smooth where tangents agree."""
+        nodes, segments = self._nodes, self._segments
+        if len(nodes) > 1 and nodes[-1].pos == nodes[0].pos:
+            nodes.pop()
+        else:
+            segments.append(Segment())
+        contour = Contour(nodes, segments, True, params)
+        _mark_smooth(contour)
+        self.contours.append(contour)
+        return self
 
-    def close(self) -> None:
-        self.pen.closePath()
+    def polygon(self, *points: Point) -> Outline:
+        self.move(points[0])
+        for p in points[1:]:
+            self.line(p)
+        return self.close()
+
+    def ring(self, cx: float, cy: float, rx: float, ry: float) -> Outline:
+        """A closed ellipse of four conic quarters: counter-clockwise outer contour (clockwise if ry < 0)."""
+        self.move((cx + rx, cy))
+        self.arc(cx, cy, rx, ry, 0, 360)
+        return self.close()
 
 
-def _round(p: tuple[float, float]) -> tuple[float, float]:
+def _round(p: Point) -> Point:
     return (round(p[0], 2), round(p[1], 2))
+
+
+def _mark_smooth(contour: Contour) -> None:
+    """Nodes where the incoming and outgoing tangent directions agree become smooth."""
+    n = len(contour.nodes)
+    for i, node in enumerate(contour.nodes):
+        before, after = contour.segments[i - 1], contour.segments[i]
+        prev_end, next_end = contour.nodes[i - 1].pos, contour.nodes[(i + 1) % n].pos
+        a = before.handles[-1] if before.handles else prev_end
+        b = after.handles[0] if after.handles else next_end
+        din = (node.x - a[0], node.y - a[1])
+        dout = (b[0] - node.x, b[1] - node.y)
+        cross = din[0] * dout[1] - din[1] * dout[0]
+        dot = din[0] * dout[0] + din[1] * dout[1]
+        if dot > 0 and abs(cross) <= 1e-3 * math.hypot(*din) * math.hypot(*dout):
+            node.type = NodeType.SMOOTH
 
 
 def on_ellipse(cx: float, cy: float, rx: float, ry: float, degrees: float) -> tuple[float, float]:
@@ -83,7 +142,7 @@ def angle_at_height(cy: float, ry: float, y: float, left: bool) -> float:
 def glyph(name: str, width: float, outline: Outline | None = None, unicode: int | None = None) -> Glyph:
     g = Glyph(name, [unicode] if unicode is not None else [], width)
     if outline is not None:
-        g.contours, g.components = outline.pen.contours, outline.pen.components
+        g.contours = outline.contours
     return g
 
 
@@ -99,20 +158,20 @@ def letter_b() -> Outline:
     o = Outline()
     o.move((90, 0))
     o.line((360, 0))
-    o.arc(360, 185, 190, 185, -90, 90)
+    o.cubic_arc(360, 185, 190, 185, -90, 90)
     o.line((340, 370))
-    o.arc(340, 535, 165, 165, -90, 90)
+    o.cubic_arc(340, 535, 165, 165, -90, 90)
     o.line((90, 700))
     o.close()
     o.move((170, 450))
     o.line((170, 620))
     o.line((340, 620))
-    o.arc(340, 535, 85, 85, 90, -90)
+    o.cubic_arc(340, 535, 85, 85, 90, -90)
     o.close()
     o.move((170, 80))
     o.line((170, 290))
     o.line((360, 290))
-    o.arc(360, 185, 110, 105, 90, -90)
+    o.cubic_arc(360, 185, 110, 105, 90, -90)
     o.close()
     return o
 
@@ -132,13 +191,13 @@ def letter_d() -> Outline:
     o = Outline()
     o.move((90, 0))
     o.line((330, 0))
-    o.arc(330, 350, 300, 350, -90, 90)
+    o.cubic_arc(330, 350, 300, 350, -90, 90)
     o.line((90, 700))
     o.close()
     o.move((170, 80))
     o.line((170, 620))
     o.line((330, 620))
-    o.arc(330, 350, 220, 270, 90, -90)
+    o.cubic_arc(330, 350, 220, 270, 90, -90)
     o.close()
     return o
 
@@ -198,13 +257,13 @@ def letter_n() -> Outline:
     o.move((80, 0))
     o.line((160, 0))
     o.line((160, 360))
-    o.pen.curveTo((190, 415), (240, 440), (290, 440))
-    o.pen.curveTo((360, 440), (390, 400), (390, 330))
+    o.rational((190, 415), (240, 440), (290, 440), 3.6, 3.6)
+    o.rational((360, 440), (390, 400), (390, 330), 3.6, 3.6)
     o.line((390, 0))
     o.line((470, 0))
     o.line((470, 340))
-    o.pen.curveTo((470, 455), (410, 515), (315, 515))
-    o.pen.curveTo((245, 515), (195, 485), (160, 435))
+    o.rational((470, 455), (410, 515), (315, 515), 3.6, 3.6)
+    o.rational((245, 515), (195, 485), (160, 435), 3.6, 3.6)
     o.line((160, 500))
     o.line((80, 500))
     o.close()
@@ -269,15 +328,20 @@ def build() -> Font:
 
 
 def _letter_a_lower() -> Outline:
-    """A single-storey a: a bowl and a stem on its right."""
-    o = Outline().ring(250, 250, 200, 260).ring(250, 250, 120, -180)
+    """A single-storey a: a bowl (scheme-driven rational cubics) and a stem on its right."""
+    o = (
+        Outline()
+        .spline_ring(250, 250, 200, 260, continuity="c2")
+        .spline_ring(250, 250, 120, -180, continuity="c2")
+    )
     return o.polygon((400, 0), (480, 0), (480, 500), (400, 500))
 
 
 def main(argv: list[str]) -> int:
     out = Path(argv[0]) if argv else Path(__file__).with_name("Sample.ufo")
-    write_font(build(), out)
-    print(f"{out}: {len(build().glyphs)} glyphs")
+    font = build()
+    write_font(font, out)
+    print(f"{out}: {len(font.glyphs)} glyphs")
     return 0
 
 

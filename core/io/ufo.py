@@ -201,7 +201,7 @@ def _stored_contours(
     try:
         contours = [_contour_from_lib(c) for c in stored]
         drawn = [contour_points(c) for c in contours]
-    except (ValueError, TypeError, KeyError, IndexError) as exc:
+    except (ValueError, TypeError, KeyError, IndexError, AttributeError) as exc:
         messages.append(
             f"glyph {source.name!r}: unreadable {LIB_KEY} data ({one_line(exc)}); "
             "using the points in the file"
@@ -231,18 +231,31 @@ def _same_points(a: list[list[PenPoint]], b: list[list[PenPoint]]) -> bool:
 
 
 def _contour_from_lib(data: Mapping[str, Any]) -> Contour:
-    nodes = [Node(float(x), float(y), NodeType(t)) for x, y, t in data["nodes"]]
+    nodes = [Node(_number(x), _number(y), NodeType(t)) for x, y, t in data["nodes"]]
     segments = [
         Segment(
             SegmentKind(s["kind"]),
-            [(float(x), float(y)) for x, y in s.get("handles", [])],
-            {k: float(v) for k, v in s.get("params", {}).items()},
+            [(_number(x), _number(y)) for x, y in s.get("handles", [])],
+            _params(s.get("params", {})),
         )
         for s in data["segments"]
     ]
-    return Contour(
-        nodes, segments, bool(data["closed"]), {k: str(v) for k, v in data.get("params", {}).items()}
-    )
+    return Contour(nodes, segments, bool(data["closed"]), _params(data.get("params", {})))
+
+
+def _number(value: Any) -> float:
+    """A coordinate as stored (int or float, so that it is written back the same)."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ValueError(f"coordinate {value!r} is not a number")
+    return value
+
+
+def _params(data: Mapping[str, Any]) -> dict[str, Any]:
+    """Shape parameters and scheme settings: names to numbers or strings (core.splines.parameters)."""
+    for key, value in data.items():
+        if not isinstance(key, str) or isinstance(value, bool) or not isinstance(value, int | float | str):
+            raise ValueError(f"parameter {key!r}={value!r} is neither a number nor a string")
+    return dict(data)
 
 
 # ---- writing ---------------------------------------------------------------------------------------

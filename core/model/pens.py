@@ -3,9 +3,9 @@
 The point-pen form is the primary one because it carries each node's smooth flag; ``draw_glyph`` into a
 segment pen goes through fontTools' PointToSegmentPen, and reading from a segment pen goes through
 SegmentToPointPen (which guesses smooth flags from collinear handles). Lines, cubics and quadratics map one to
-one onto pen segments. Conic and rational cubic segments have no pen equivalent: they are drawn as their
-cubic approximation (``spline_cubics``), with the joins between the cubic pieces as extra smooth on-curve
-points.
+one onto pen segments. The other kinds (conic, rational cubic, ...) have no pen equivalent: they are drawn
+as their cubic approximation (``spline_cubics``), with the joins between the cubic pieces as extra smooth
+on-curve points.
 
 A TrueType contour made only of off-curve points becomes one node at the implied on-curve point between its
 last and first off-curve points, with a single quadratic segment through all of them, marked by
@@ -27,15 +27,16 @@ from core.model.glyph import Component, Glyph
 # Contour params key marking a node that stands for TrueType's implied on-curve point (see module doc).
 IMPLIED_NODE = "implied_node"
 
-SPLINE_KINDS = frozenset({SegmentKind.CONIC, SegmentKind.RATIONAL_CUBIC})
+_POINT_TYPES = {SegmentKind.LINE: "line", SegmentKind.CUBIC: "curve", SegmentKind.QUADRATIC: "qcurve"}
 
-# Largest distance, in font units, between a conic or rational cubic segment and the cubics drawn for it.
+# Segment kinds with no pen equivalent (conic, rational cubic, A-spline...): drawn by way of spline_cubics.
+SPLINE_KINDS = frozenset(SegmentKind) - frozenset(_POINT_TYPES)
+
+# Largest distance, in font units, between a SPLINE_KINDS segment and the cubics drawn for it.
 CUBIC_MAX_ERROR = 0.01
 
 # A point as a point pen sees it: position, segment type (None for off-curve), smooth flag.
 PenPoint = tuple[Point, str | None, bool]
-
-_POINT_TYPES = {SegmentKind.LINE: "line", SegmentKind.CUBIC: "curve", SegmentKind.QUADRATIC: "qcurve"}
 
 
 def draw_glyph(glyph: Glyph, pen: Any) -> None:

@@ -205,3 +205,37 @@ def test_broken_plist_names_the_file(rich_ufo):
 def test_saving_into_a_missing_folder(tmp_path):
     with pytest.raises(GlyphsmithError, match="does not exist"):
         write_font(read_font_with(designed_glyph(), tmp_path), tmp_path / "no" / "x.ufo")
+
+
+def spline_glyph() -> Glyph:
+    contour = Contour(
+        [Node(0, 0), Node(100, 100, NodeType.SMOOTH), Node(200, 0), Node(100, -50)],
+        [
+            Segment(SegmentKind.CONIC, [(0, 100)], {"weight": 0.5**0.5}),
+            Segment(SegmentKind.RATIONAL_CUBIC, [], {"v": 2.0, "w": 4.0}),
+            Segment(),
+            Segment(SegmentKind.RATIONAL_CUBIC),
+        ],
+        params={"continuity": "c1", "tangents": "catmull_rom"},
+    )
+    return Glyph("s", width=300, contours=[contour])
+
+
+def test_conic_and_rational_cubic_round_trip_while_others_see_cubics(tmp_path):
+    read_font_with(spline_glyph(), tmp_path)
+    other = ufoLib2.Font.open(tmp_path / "d.ufo")["s"]
+    assert {p.segmentType for p in other.contours[0]} <= {"line", "curve", None}
+    assert len(other.contours[0]) > 4
+    warnings: list[str] = []
+    assert read_font(tmp_path / "d.ufo", warnings).glyphs["s"] == spline_glyph() and warnings == []
+
+
+def test_edited_spline_glyph_falls_back_to_its_cubics(tmp_path):
+    read_font_with(spline_glyph(), tmp_path)
+    other = ufoLib2.Font.open(tmp_path / "d.ufo")
+    other["s"].contours[0].points[1].y += 3
+    other.save()
+    warnings: list[str] = []
+    glyph = read_font(tmp_path / "d.ufo", warnings).glyphs["s"]
+    assert "changed by another editor" in warnings[0]
+    assert {s.kind for s in glyph.contours[0].segments} == {SegmentKind.CUBIC, SegmentKind.LINE}

@@ -1,3 +1,4 @@
+import numpy as np
 import pytest
 from fontTools.pens.areaPen import AreaPen
 from fontTools.pens.recordingPen import RecordingPen, RecordingPointPen
@@ -5,7 +6,15 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from core.model import Component, Contour, Glyph, Node, NodeType, Segment, SegmentKind
-from core.model.pens import IMPLIED_NODE, ModelPen, ModelPointPen, draw_glyph, draw_points
+from core.model.pens import (
+    CUBIC_MAX_ERROR,
+    IMPLIED_NODE,
+    ModelPen,
+    ModelPointPen,
+    draw_glyph,
+    draw_points,
+    spline_cubics,
+)
 
 
 def square_with_bowl() -> Glyph:
@@ -133,3 +142,41 @@ def contours(draw):
 @given(st.lists(contours(), max_size=3))
 def test_any_line_cubic_quadratic_outline_survives_a_point_pen(cs):
     assert read_points(Glyph("g", contours=cs)).contours == cs
+
+
+def spline_contour() -> Contour:
+    """A conic quarter circle, a rational cubic with shape parameters, a line and a plain rational cubic."""
+    return Contour(
+        [Node(0, 0), Node(100, 100, NodeType.SMOOTH), Node(200, 0), Node(100, -50)],
+        [
+            Segment(SegmentKind.CONIC, [(0, 100)], {"weight": 0.5**0.5}),
+            Segment(SegmentKind.RATIONAL_CUBIC, [], {"v": 2.0, "w": 4.0}),
+            Segment(),
+            Segment(SegmentKind.RATIONAL_CUBIC, [], {"v": 3.0, "w": 3.0}),
+        ],
+    )
+
+
+def test_conic_and_rational_cubic_segments_become_cubics_within_the_stated_error():
+    from core.geometry import Bezier
+    from core.splines import build_contour
+
+    contour = spline_contour()
+    curves = build_contour(contour)
+    pieces = spline_cubics(contour)
+    assert sorted(pieces) == [0, 1, 3]
+    for i, cubics in pieces.items():
+        start, end = contour.segment_ends(i)
+        assert np.allclose(cubics[0][0], start.pos) and np.allclose(cubics[-1][-1], end.pos)
+        for cubic in cubics:
+            samples = Bezier(np.asarray(cubic)).point(np.linspace(0, 1, 9))
+            assert max(curves[i].nearest(p)[1] for p in samples) <= CUBIC_MAX_ERROR * 1.01
+
+
+def test_conic_midpoint_is_on_the_circle():
+    pen = RecordingPen()
+    draw_glyph(Glyph("x", contours=[spline_contour()]), pen)
+    points = [args[-1] for op, args in pen.value if op == "curveTo"]
+    first_segment = points[: points.index((100, 100)) + 1]
+    for x, y in first_segment:  # quarter circle of radius 100 about (100, 0)
+        assert abs(np.hypot(x - 100, y) - 100) <= CUBIC_MAX_ERROR
