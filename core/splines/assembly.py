@@ -32,6 +32,8 @@ from core.splines.rows import Rows
 
 # A tangent shorter than this fraction of its segment's chord (per unit parameter) counts as zero.
 _MIN_TANGENT = 1e-9
+# A g2 tangent length outside these multiples of the C1 length is a near-cusp or a loop, not a solution.
+_G2_RATIO = (1e-3, 1e3)
 
 
 @dataclass(slots=True)
@@ -334,10 +336,6 @@ def _fit_run(f: np.ndarray, p: Plan, run: Run, controls: list, contour: Contour)
             c2_rows = interior
         else:
             is_c2 = np.array([types[k] == NodeType.G2 for k in interior], dtype=bool)
-            for row, *_ in g2end:
-                near = 1 if row == 0 else m - 1
-                if 0 < near < m:
-                    is_c2[interior == near] = True
             c2_rows = interior[is_c2]
             local = interior[~is_c2]
             if len(local):
@@ -350,9 +348,7 @@ def _fit_run(f: np.ndarray, p: Plan, run: Run, controls: list, contour: Contour)
         x = rows.solve()
         d = x[:, :2].copy()
         if g2end:
-            amounts = _solve_g2_lengths(x, g2end, pts, h, v, w, m, node_ids)
-            for k, a in enumerate(amounts):
-                d += a * x[:, 2 + 2 * k : 4 + 2 * k]
+            d = _g2_ends(rows, x, g2end, pts, h, v, w, node_ids, types, s.continuity == "c2")
     if run.cyclic:
         d = np.vstack([d, d[:1]])
     lengths = np.hypot(*d.T)
@@ -386,6 +382,50 @@ def _march(pts, v, w, d_known, ends, types, node_ids, cyclic, g2end):
     return tangents.conic_marching(pts, gamma, d_known[0])
 
 
+def _g2_ends(rows: Rows, x, g2end, pts, h, v, w, node_ids, types, prefer_lengths: bool) -> np.ndarray:
+    """Tangents of a run with g2 nodes next to fixed segments.
+
+    Either the tangent lengths there are solved (``_solve_g2_lengths``; the C2 scheme's first choice, so
+    C2 holds at every interior node), or the length keeps its C1 value and the next node, if it is smooth,
+    turns its tangent so that the curvature matches: 2 cross(T, w Delta - D_1 - lambda n) = h kappa s^2 is
+    linear in lambda (n the normal of T), so this always succeeds; it is the C1 scheme's choice (local) and
+    the C2 scheme's fallback (that node is then G1 instead of C2).
+    """
+    m = len(h)
+    neighbours = [1 if row == 0 else m - 1 for row, *_ in g2end]
+    relaxable = len(set(neighbours)) == len(neighbours) and all(
+        0 < nb < m and types[nb] == NodeType.SMOOTH for nb in neighbours
+    )
+    if prefer_lengths or not relaxable:
+        try:
+            amounts = _solve_g2_lengths(x, g2end, pts, h, v, w, m, node_ids)
+            d = x[:, :2].copy()
+            for k, a in enumerate(amounts):
+                d += a * x[:, 2 + 2 * k : 4 + 2 * k]
+            return d
+        except ValueError:
+            if not relaxable:
+                raise
+    for row, t, _, length in g2end:
+        rows.rhs[row, :2] = length * t
+    d = rows.solve()[:, :2]
+    for (row, t, kappa, s), nb in zip(g2end, neighbours, strict=True):
+        normal = np.array([-t[1], t[0]])
+        if row == 0:
+            delta = (pts[1] - pts[0]) / h[0]
+            target = w[0] * _cross2(t, delta) - 0.5 * h[0] * kappa * s * s
+        else:
+            delta = (pts[m] - pts[m - 1]) / h[m - 1]
+            target = v[m - 1] * _cross2(t, delta) + 0.5 * h[m - 1] * kappa * s * s
+        rows.known[nb] = True
+        rows.rhs[nb, :2] = d[nb] + (target - _cross2(t, d[nb])) * normal
+    return rows.solve()[:, :2]
+
+
+def _cross2(a: np.ndarray, b: np.ndarray) -> float:
+    return float(a[0] * b[1] - a[1] * b[0])
+
+
 def _solve_g2_lengths(x, g2end, pts, h, v, w, m, node_ids) -> list[float]:
     """Tangent lengths at g2 nodes next to fixed segments: kappa of the run there = kappa of the neighbour.
 
@@ -393,9 +433,7 @@ def _solve_g2_lengths(x, g2end, pts, h, v, w, m, node_ids) -> list[float]:
     h kappa r^2 (from corrected (3.26)); D_1 and D_{m-1} are affine in the unknown lengths (superposition).
     """
     q = len(g2end)
-
-    def cross(a, b):
-        return a[0] * b[1] - a[1] * b[0]
+    cross = _cross2
 
     # residual_k(a) = c0_k + sum_j c_kj a_j - hk kappa_k a_k^2
     c0 = np.zeros(q)
@@ -426,7 +464,7 @@ def _solve_g2_lengths(x, g2end, pts, h, v, w, m, node_ids) -> list[float]:
         a2, a1, a0 = -quad[0], c[0, 0], c0[0]
         roots = np.roots([a2, a1, a0]) if abs(a2) > 1e-300 else np.array([-a0 / a1] if a1 else [])
         roots = roots[np.isreal(roots)].real if len(roots) else roots
-        roots = roots[roots > 0]
+        roots = roots[(roots > _G2_RATIO[0] * guess[0]) & (roots < _G2_RATIO[1] * guess[0])]
         if len(roots) == 0:
             fail(0)
         return [float(roots[np.argmin(abs(roots - guess[0]))])]
@@ -443,7 +481,12 @@ def _solve_g2_lengths(x, g2end, pts, h, v, w, m, node_ids) -> list[float]:
             break
     res = c0 + c @ a - quad * a * a
     scale = np.abs(c0) + np.abs(c) @ np.abs(a) + np.abs(quad) * a * a + 1e-300
-    bad = np.flatnonzero((a <= 0) | ~np.isfinite(a) | (np.abs(res) > 1e-9 * scale))
+    bad = np.flatnonzero(
+        (a <= _G2_RATIO[0] * guess)
+        | (a >= _G2_RATIO[1] * guess)
+        | ~np.isfinite(a)
+        | (np.abs(res) > 1e-9 * scale)
+    )
     if len(bad):
         fail(int(bad[0]))
     return [float(t) for t in a]

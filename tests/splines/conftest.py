@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from core.model import NodeType
+from core.model import NodeType, SegmentKind
 
 
 def join_errors(contour, curves):
@@ -20,6 +20,25 @@ def join_errors(contour, curves):
     return out
 
 
+def scheme_joins(contour):
+    """Nodes where a scheme has freedom to keep the promise: a scheme-driven rational cubic on one side, or a
+    circular arc by tangent leaving it (G1 only). Joins of two self-determined segments are the designer's."""
+    segs = contour.segments
+    m = len(segs)
+
+    def auto(i):
+        return segs[i % m].kind == SegmentKind.RATIONAL_CUBIC and not segs[i % m].handles
+
+    g1, g2 = set(), set()
+    for k in range(len(contour.nodes)):
+        if auto(k - 1) or auto(k):
+            g1.add(k)
+            g2.add(k)
+        elif "tangent_arc" in segs[k % m].params:
+            g1.add(k)
+    return g1, g2
+
+
 def assert_valid(contour, curves):
     """Every node interpolated, nothing infinite, and each join keeps the continuity its node promises."""
     n = len(contour.nodes)
@@ -33,18 +52,19 @@ def assert_valid(contour, curves):
         assert np.all(np.isfinite(c.point(t)))
         assert np.all(np.isfinite(c.derivative(t)))
         assert np.all(np.isfinite(c.curvature(t)))
+    g1, g2 = scheme_joins(contour)
     for k, kind, angle, rel in join_errors(contour, curves):
-        if kind != NodeType.CORNER:
+        if kind != NodeType.CORNER and k in g1:
             assert angle < 1e-9, f"node {k}: tangent angle {angle}"
-        if kind == NodeType.G2:
+        if kind == NodeType.G2 and k in g2:
             assert rel < 1e-6, f"node {k}: curvature differs by {rel}"
 
 
-@pytest.fixture
+@pytest.fixture(scope="session")
 def valid():
     return assert_valid
 
 
-@pytest.fixture
+@pytest.fixture(scope="session")
 def joins():
     return join_errors

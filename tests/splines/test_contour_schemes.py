@@ -1,0 +1,215 @@
+import numpy as np
+import pytest
+from hypothesis import given, note, settings
+from hypothesis import strategies as st
+
+from core.model import Contour, Node, NodeType, Segment, SegmentKind
+from core.splines import TANGENT_METHODS, SplineContour, build_contour
+
+K = SegmentKind
+KINDS = ["auto", "auto", "auto", "line", "radius", "weight", "cubic", "tangent_arc", "hand_rational"]
+
+
+def star(rng, n, scale=1.0):
+    a = np.sort(rng.uniform(0, 2 * np.pi, n)) + np.linspace(0, 0.5, n)
+    r = rng.uniform(200, 400, n)
+    return scale * np.column_stack([r * np.cos(a), r * np.sin(a)])
+
+
+def make_segment(kind, rng, f0, f1, c2):
+    chord = f1 - f0
+    normal = np.array([-chord[1], chord[0]])
+    lo = 2.2 if c2 else 0.5
+    if kind == "auto":
+        return Segment(K.RATIONAL_CUBIC, [], {"v": rng.uniform(lo, 8), "w": rng.uniform(lo, 8)})
+    if kind == "line":
+        return Segment(K.LINE)
+    if kind == "radius":
+        return Segment(K.CONIC, [], {"radius": float(np.hypot(*chord) * rng.uniform(0.55, 3))})
+    if kind == "weight":
+        apex = (f0 + f1) / 2 + rng.uniform(0.1, 0.5) * normal
+        return Segment(K.CONIC, [tuple(apex)], {"weight": rng.uniform(0.3, 2)})
+    if kind == "tangent_arc":
+        return Segment(K.CONIC, [], {"tangent_arc": 1.0})
+    handles = [tuple(f0 + chord / 3 + 0.2 * normal), tuple(f1 - chord / 3 + 0.2 * normal)]
+    if kind == "cubic":
+        return Segment(K.CUBIC, handles)
+    return Segment(K.RATIONAL_CUBIC, handles, {"v": 2.0, "w": 4.0})
+
+
+@st.composite
+def contours(draw):
+    seed = draw(st.integers(0, 2**31))
+    rng = np.random.default_rng(seed)
+    n = draw(st.integers(3, 12))
+    closed = draw(st.booleans())
+    c2 = draw(st.booleans())
+    pts = star(rng, n)
+    types = [draw(st.sampled_from(list(NodeType))) for _ in range(n)]
+    kinds = [draw(st.sampled_from(KINDS)) for _ in range(n if closed else n - 1)]
+    segs = [make_segment(k, rng, pts[i], pts[(i + 1) % n], c2) for i, k in enumerate(kinds)]
+    params = {
+        "continuity": "c2" if c2 else "c1",
+        "tangents": draw(st.sampled_from([m for m in TANGENT_METHODS if m != "conic_marching"])),
+        "ends": draw(st.sampled_from(["conic", "three_point", "natural"])),
+    }
+    nodes = [Node(float(x), float(y), t) for (x, y), t in zip(pts, types, strict=True)]
+    return Contour(nodes, segs, closed, params)
+
+
+@settings(max_examples=60, derandomize=True, deadline=None)
+@given(contour=contours())
+def test_every_scheme_interpolates_and_keeps_its_promises(contour, valid):
+    note(repr(contour))
+    try:
+        curves = build_contour(contour)
+    except ValueError as exc:
+        # the only refusals for these inputs: g2 nodes whose curvature cannot be matched, arcs by tangent
+        # whose inherited tangent points away from the chord
+        assert "g2" in str(exc) or "tangent" in str(exc), str(exc)
+        return
+    valid(contour, curves)
+
+
+def mixed(continuity):
+    """A closed outline with a stem line, a g2 join, an arc by radius, an arc by tangent and a conic."""
+    pts = [(0, 0), (300, 0), (450, 120), (400, 300), (200, 350), (50, 200), (-20, 90)]
+    t = NodeType
+    types = [t.CORNER, t.SMOOTH, t.G2, t.SMOOTH, t.G2, t.SMOOTH, t.G2]
+    segs = [
+        Segment(K.LINE),
+        Segment(K.RATIONAL_CUBIC),
+        Segment(K.RATIONAL_CUBIC, [], {"v": 4.0, "w": 5.0}),
+        Segment(K.CONIC, [], {"radius": 130.0}),
+        Segment(K.CONIC, [], {"tangent_arc": 1.0}),
+        Segment(K.RATIONAL_CUBIC),
+        Segment(K.RATIONAL_CUBIC),
+    ]
+    nodes = [Node(x, y, ty) for (x, y), ty in zip(pts, types, strict=True)]
+    return Contour(nodes, segs, True, {"continuity": continuity})
+
+
+@pytest.mark.parametrize("continuity", ["c1", "c2"])
+def test_mixed_outline_keeps_g1_and_g2_at_every_node(continuity, valid, joins):
+    contour = mixed(continuity)
+    curves = build_contour(contour)
+    valid(contour, curves)
+    # the g2 nodes next to the arcs and inside the run are curvature continuous, not just tangent
+    errors = {k: rel for k, _, _, rel in joins(contour, curves)}
+    assert errors[2] < 1e-9 and errors[6] < 1e-9
+
+
+def test_g2_next_to_a_line_makes_zero_curvature(valid):
+    pts = [(0, 0), (300, 0), (420, 100), (300, 250), (60, 200)]
+    types = [NodeType.CORNER, NodeType.G2, NodeType.SMOOTH, NodeType.SMOOTH, NodeType.SMOOTH]
+    segs = [Segment(K.LINE)] + [Segment(K.RATIONAL_CUBIC) for _ in range(4)]
+    for continuity in ("c1", "c2"):
+        contour = Contour(
+            [Node(x, y, ty) for (x, y), ty in zip(pts, types, strict=True)],
+            segs,
+            True,
+            {"continuity": continuity},
+        )
+        curves = build_contour(contour)
+        valid(contour, curves)
+        assert abs(curves[1].curvature(0.0)) < 1e-12
+
+
+@settings(max_examples=25, derandomize=True, deadline=None)
+@given(st.integers(0, 2**31), st.sampled_from(["c1", "c2"]), st.integers(0, 199))
+def test_update_after_a_drag_equals_a_fresh_build(seed, continuity, node):
+    rng = np.random.default_rng(seed)
+    pts = star(rng, 200)
+    nodes = [Node(float(x), float(y), NodeType.SMOOTH) for x, y in pts]
+    contour = Contour(nodes, [Segment(K.RATIONAL_CUBIC) for _ in nodes], True, {"continuity": continuity})
+    live = SplineContour(contour)
+    contour.nodes[node].x += 3.0
+    contour.nodes[node].y -= 2.0
+    changed = live.update([node])
+    fresh = build_contour(contour)
+    size = np.ptp(pts, axis=0).max()
+    for a, b in zip(live.curves, fresh, strict=True):
+        assert np.allclose(a.points, b.points, rtol=0, atol=1e-9 * size)
+    if continuity == "c1":
+        assert set(changed) <= {(node + k) % 200 for k in (-2, -1, 0, 1)}
+        assert {(node - 1) % 200, node} <= set(changed)
+
+
+def test_collinear_points_give_a_straight_curve(valid):
+    pts = [(0, 0), (100, 0), (250, 0), (400, 0)]
+    for continuity in ("c1", "c2"):
+        contour = Contour(
+            [Node(x, y, NodeType.SMOOTH) for x, y in pts],
+            [Segment(K.RATIONAL_CUBIC) for _ in pts[:-1]],
+            False,
+            {"continuity": continuity},
+        )
+        curves = build_contour(contour)
+        valid(contour, curves)
+        assert all(np.abs(c.point(np.linspace(0, 1, 9))[:, 1]).max() == 0 for c in curves)
+
+
+@pytest.mark.parametrize("scale", [1e-9, 1e-3, 1e3, 1e9])
+def test_tiny_and_huge_coordinates_scale_the_curve(scale, valid):
+    rng = np.random.default_rng(5)
+    pts = star(rng, 8)
+    types = [NodeType.SMOOTH, NodeType.G2, NodeType.CORNER, NodeType.SMOOTH] * 2
+    for continuity in ("c1", "c2"):
+
+        def build(s, continuity=continuity):
+            nodes = [Node(float(x) * s, float(y) * s, t) for (x, y), t in zip(pts, types, strict=True)]
+            segs = [Segment(K.RATIONAL_CUBIC) for _ in nodes]
+            segs[3] = Segment(K.CONIC, [], {"radius": float(s * 400)})
+            return Contour(nodes, segs, True, {"continuity": continuity})
+
+        contour = build(scale)
+        curves = build_contour(contour)
+        valid(contour, curves)
+        unit = build_contour(build(1.0))
+        for a, b in zip(curves, unit, strict=True):
+            assert np.allclose(a.points / scale, b.points, rtol=1e-9, atol=1e-9)
+
+
+def test_near_collinear_points_are_valid(valid):
+    pts = [(0, 0), (100, 1e-9), (200, -1e-9), (300, 2e-9), (400, 0)]
+    contour = Contour(
+        [Node(x, y, NodeType.G2) for x, y in pts],
+        [Segment(K.RATIONAL_CUBIC) for _ in pts],
+        True,
+        {"continuity": "c2"},
+    )
+    valid(contour, build_contour(contour))
+
+
+@pytest.mark.parametrize("continuity", ["c1", "c2"])
+@pytest.mark.parametrize(
+    "pts, match",
+    [
+        ([(0, 0), (100, 0), (100, 0), (50, 80)], "coincide"),  # coincident nodes
+        ([(0, 0), (100, 0), (0, 0.0), (-50, 80)], "coincide|zero length"),
+        ([(0, 0), (100, 0), (200, 0), (100, 0)], "zero length"),  # the contour doubles back: no tangent
+    ],
+)
+def test_degenerate_nodes_are_value_errors(pts, match, continuity):
+    contour = Contour(
+        [Node(x, y, NodeType.SMOOTH) for x, y in pts],
+        [Segment(K.RATIONAL_CUBIC) for _ in pts],
+        True,
+        {"continuity": continuity},
+    )
+    with pytest.raises(ValueError, match=match):
+        build_contour(contour)
+
+
+def test_large_tension_reaches_the_chord():
+    pts = [(0, 0), (300, 0), (400, 200), (100, 300)]
+    segs = [Segment(K.RATIONAL_CUBIC) for _ in pts]
+    segs[1] = Segment(K.RATIONAL_CUBIC, [], {"v": 1e8, "w": 1e8})
+    for continuity in ("c1", "c2"):
+        curves = build_contour(
+            Contour([Node(x, y, NodeType.SMOOTH) for x, y in pts], segs, True, {"continuity": continuity})
+        )
+        p = curves[1].point(np.linspace(0, 1, 101))
+        d = np.array([400 - 300, 200]) / np.hypot(100, 200)
+        offset = (p - [300, 0]) @ np.array([-d[1], d[0]])
+        assert np.abs(offset).max() < 1e-5
