@@ -15,6 +15,8 @@ from core.errors import GlyphsmithError
 
 # name -> module; add one line per subcommand.
 SUBCOMMANDS: dict[str, str] = {
+    "convert": "core.commands.convert",
+    "info": "core.commands.info",
     "build": "core.commands.build",
     "check": "core.commands.check",
 }
