@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from PyQt6.QtCore import Qt
+from PyQt6.QtCore import Qt, pyqtSignal
 from PyQt6.QtGui import QAction, QCloseEvent, QKeySequence
 from PyQt6.QtWidgets import QApplication, QFileDialog, QInputDialog, QMainWindow, QMessageBox
 
@@ -13,7 +13,9 @@ from app.commands import AddGlyphs, DeleteGlyphs, RenameGlyph
 from app.document import FontDocument, new_font
 from app.outline import OutlineCache
 from app.recent import add_recent_file, clear_recent_files, recent_files
+from app.shortcuts import set_shortcut
 from app.windows.glyph_grid import GlyphGrid
+from app.windows.glyph_window import GlyphWindow
 from core.errors import GlyphsmithError
 from core.io.ufo import read_font, write_font
 from core.model import Glyph
@@ -36,7 +38,9 @@ def load_document(path: Path) -> FontDocument:
 
 
 class FontWindow(QMainWindow):
-    """One window per open font."""
+    """One window per open font. Emits glyphOpened(name) when a glyph window is shown for it."""
+
+    glyphOpened = pyqtSignal(str)
 
     def __init__(self, doc: FontDocument, parent=None) -> None:
         super().__init__(parent)
@@ -44,12 +48,16 @@ class FontWindow(QMainWindow):
         self.outlines = OutlineCache(doc)
         self.grid = GlyphGrid(doc, self.outlines, self)
         self.setCentralWidget(self.grid)
+        self.glyph_windows: dict[int, GlyphWindow] = {}
+        self.grid.glyphActivated.connect(self.open_glyph)
         self.resize(760, 560)
         self.setAttribute(Qt.WidgetAttribute.WA_DeleteOnClose)
         WINDOWS.add(self)
         self._build_actions()
-        doc.undo_stack.cleanChanged.connect(lambda clean: self.setWindowModified(not clean))
+        doc.setParent(self)
+        doc.undo_stack.cleanChanged.connect(self._clean_changed)
         doc.pathChanged.connect(self._update_title)
+        doc.glyphListChanged.connect(self._close_removed_glyph_windows)
         self._update_title()
         for warning in doc.warnings:
             self.statusBar().showMessage(warning)
@@ -57,8 +65,7 @@ class FontWindow(QMainWindow):
     # -- actions -------------------------------------------------------------------------------------
     def _action(self, menu, text: str, slot, shortcut=None) -> QAction:
         action = QAction(text, self)
-        if shortcut is not None:
-            action.setShortcut(QKeySequence(shortcut))
+        set_shortcut(action, shortcut)
         action.triggered.connect(lambda _checked=False: slot())
         menu.addAction(action)
         return action
@@ -74,18 +81,21 @@ class FontWindow(QMainWindow):
         self._action(file, "Save &As…", self.save_as, QKeySequence.StandardKey.SaveAs)
         file.addSeparator()
         self._action(file, "&Close", self.close, QKeySequence.StandardKey.Close)
-        self._action(file, "&Quit", QApplication.closeAllWindows, QKeySequence.StandardKey.Quit)
+        self._action(file, "&Quit", QApplication.closeAllWindows, "Ctrl+Q")
         edit = self.menuBar().addMenu("&Edit")
         stack = self.doc.undo_stack
         self.undo_action = stack.createUndoAction(self, "&Undo")
-        self.undo_action.setShortcut(QKeySequence.StandardKey.Undo)
+        self.undo_action.setShortcuts(QKeySequence.StandardKey.Undo)
         self.redo_action = stack.createRedoAction(self, "&Redo")
-        self.redo_action.setShortcut(QKeySequence.StandardKey.Redo)
+        self.redo_action.setShortcuts(QKeySequence.StandardKey.Redo)
         edit.addActions([self.undo_action, self.redo_action])
         glyph = self.menuBar().addMenu("&Glyph")
         self._action(glyph, "&Add Glyphs…", self.add_glyphs_dialog, "Ctrl+Shift+N")
         self._action(glyph, "&Rename Glyph…", self.rename_glyph_dialog, "F2")
         self._action(glyph, "&Delete Glyphs", self.delete_selected_glyphs, QKeySequence.StandardKey.Delete)
+
+    def _clean_changed(self, clean: bool) -> None:
+        self.setWindowModified(not clean)
 
     def _update_title(self) -> None:
         self.setWindowTitle(f"{self.doc.display_name}[*] — Glyphsmith")
@@ -147,6 +157,24 @@ class FontWindow(QMainWindow):
         return True
 
     # -- glyphs --------------------------------------------------------------------------------------
+    def open_glyph(self, name: str) -> GlyphWindow:
+        """Show the glyph's editing window (one per glyph, raised if already open)."""
+        glyph = self.doc.font.glyphs[name]
+        window = self.glyph_windows.get(id(glyph))
+        if window is None:
+            window = GlyphWindow(self.doc, glyph, self)
+            self.glyph_windows[id(glyph)] = window
+        window.show()
+        window.raise_()
+        window.activateWindow()
+        self.glyphOpened.emit(name)
+        return window
+
+    def _close_removed_glyph_windows(self) -> None:
+        alive = {id(g) for g in self.doc.font.glyphs.values()}
+        for key in [k for k in self.glyph_windows if k not in alive]:
+            self.glyph_windows.pop(key).close()
+
     def add_glyphs(self, names: list[str]) -> list[str]:
         """Add empty glyphs for the names not in the font yet (a one-character name gets its unicode)."""
         fresh = [n for n in dict.fromkeys(names) if n and n not in self.doc.font.glyphs]
@@ -183,6 +211,8 @@ class FontWindow(QMainWindow):
     # -- closing -------------------------------------------------------------------------------------
     def closeEvent(self, event: QCloseEvent) -> None:
         if self.maybe_save():
+            for window in list(self.glyph_windows.values()):
+                window.close()
             WINDOWS.discard(self)
             event.accept()
         else:

@@ -138,7 +138,6 @@ class GlyphGrid(QListView):
         self.setModel(GlyphListModel(doc))
         self.setItemDelegate(GlyphCellDelegate(doc, outlines, self))
         self.doubleClicked.connect(lambda index: self.glyphActivated.emit(index.data()))
-        doc.glyphChanged.connect(lambda _name: self.viewport().update())
 
     def keyPressEvent(self, event) -> None:
         if event.key() in (Qt.Key.Key_Return, Qt.Key.Key_Enter) and self.currentIndex().isValid():

@@ -3,9 +3,19 @@
 from __future__ import annotations
 
 import pytest
-from PyQt6.QtCore import QSettings
+from PyQt6.QtCore import QPoint, QPointF, QSettings, Qt
+from PyQt6.QtGui import QWheelEvent
+from PyQt6.QtWidgets import QApplication
 
 from app.application import application
+from app.document import FontDocument
+from app.windows.glyph_window import GlyphWindow
+from core.model import Contour, Font, Glyph, Node, NodeType, Segment, SegmentKind
+
+LEFT = Qt.MouseButton.LeftButton
+SHIFT = Qt.KeyboardModifier.ShiftModifier
+CTRL = Qt.KeyboardModifier.ControlModifier
+NONE = Qt.KeyboardModifier.NoModifier
 
 
 @pytest.fixture(autouse=True)
@@ -18,3 +28,100 @@ def isolated_settings(tmp_path_factory, qapp):
     QSettings().clear()
     yield folder
     QSettings().clear()
+
+
+def square() -> Contour:
+    """100..400 square drawn with a line, a cubic, a conic arc and a rational cubic with hand-set handles."""
+    nodes = [Node(100, 100), Node(400, 100), Node(400, 400, NodeType.SMOOTH), Node(100, 400)]
+    segments = [
+        Segment(SegmentKind.LINE),
+        Segment(SegmentKind.CUBIC, [(450, 200), (450, 300)]),
+        Segment(SegmentKind.CONIC, [(400, 500)], {"weight": 0.7}),
+        Segment(SegmentKind.RATIONAL_CUBIC, [(50, 300), (50, 200)], {"v": 3.0, "w": 3.0}),
+    ]
+    return Contour(nodes, segments)
+
+
+def stroke() -> Contour:
+    """An open three-node contour of lines, from (600, 100) up to (600, 500)."""
+    nodes = [Node(600, 100), Node(650, 300), Node(600, 500)]
+    return Contour(nodes, [Segment(SegmentKind.LINE), Segment(SegmentKind.LINE)], closed=False)
+
+
+def every_kind_font() -> Font:
+    font = Font()
+    font.add_glyph(Glyph("A", [0x41], 800.0, [square(), stroke()]))
+    font.add_glyph(Glyph("empty", [], 500.0))
+    return font
+
+
+def open_glyph_window(qtbot, name: str = "A", font: Font | None = None) -> GlyphWindow:
+    doc = FontDocument(font or every_kind_font())
+    window = GlyphWindow(doc, doc.font.glyphs[name])
+    window.show()
+    qtbot.waitExposed(window)
+    window.activateWindow()
+    window.canvas.setFocus()
+    window.canvas.snap_to_grid = False
+    return window
+
+
+class UI:
+    """Real mouse, wheel and key events aimed at font coordinates of a canvas."""
+
+    def __init__(self, qtbot) -> None:
+        self.qtbot = qtbot
+
+    def screen(self, canvas, x: float, y: float) -> QPoint:
+        return canvas.to_screen(x, y).toPoint()
+
+    def click(self, canvas, x, y, modifiers=NONE) -> None:
+        self.qtbot.mouseClick(canvas, LEFT, modifiers, self.screen(canvas, x, y))
+
+    def drag(self, canvas, start, end, steps: int = 4, modifiers=NONE, button=LEFT) -> None:
+        """Press at ``start``, move in steps to ``end`` and release (font coordinates)."""
+        self.qtbot.mousePress(canvas, button, modifiers, self.screen(canvas, *start))
+        for k in range(1, steps + 1):
+            x = start[0] + (end[0] - start[0]) * k / steps
+            y = start[1] + (end[1] - start[1]) * k / steps
+            self.qtbot.mouseMove(canvas, self.screen(canvas, x, y))
+        self.qtbot.mouseRelease(canvas, button, modifiers, self.screen(canvas, *end))
+
+    def drag_pixels(self, canvas, start: QPoint, end: QPoint, steps: int = 4, button=LEFT) -> None:
+        """A drag in screen pixels (for panning, where font coordinates move under the mouse)."""
+        self.qtbot.mousePress(canvas, button, NONE, start)
+        for k in range(1, steps + 1):
+            self.qtbot.mouseMove(canvas, start + (end - start) * (k / steps))
+        self.qtbot.mouseRelease(canvas, button, NONE, end)
+
+    def wheel(self, canvas, at: QPoint, steps: int) -> None:
+        event = QWheelEvent(
+            QPointF(at),
+            QPointF(canvas.mapToGlobal(at)),
+            QPoint(0, 0),
+            QPoint(0, 120 * steps),
+            Qt.MouseButton.NoButton,
+            NONE,
+            Qt.ScrollPhase.NoScrollPhase,
+            False,
+        )
+        QApplication.sendEvent(canvas, event)
+
+    def undo(self, window, times: int = 1) -> None:
+        for _ in range(times):
+            self.qtbot.keyClick(window.canvas, Qt.Key.Key_Z, CTRL)
+
+    def redo(self, window) -> None:
+        self.qtbot.keyClick(window.canvas, Qt.Key.Key_Z, CTRL | SHIFT)
+
+
+@pytest.fixture
+def ui(qtbot) -> UI:
+    return UI(qtbot)
+
+
+@pytest.fixture
+def glyph_window(qtbot):
+    window = open_glyph_window(qtbot)
+    yield window
+    window.close()

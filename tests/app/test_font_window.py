@@ -10,6 +10,7 @@ from PyQt6.QtWidgets import QApplication, QInputDialog
 from app.application import first_window
 from app.document import FontDocument, new_font
 from app.windows.font_window import FontWindow
+from app.windows.glyph_grid import LABEL_HEIGHT
 
 
 def ink_fraction(image: QImage) -> float:
@@ -76,12 +77,12 @@ def reactivate(qtbot, window) -> None:
 @pytest.fixture
 def font_window(qtbot):
     window = FontWindow(FontDocument(new_font()))
-    qtbot.addWidget(window)
     window.show()
     qtbot.waitExposed(window)
     window.activateWindow()
     yield window
     window.doc.undo_stack.setClean()  # no unsaved-changes prompt when the test closes the window
+    window.close()
 
 
 def test_delete_rename_add_glyphs_with_keys_and_undo_each(qtbot, font_window):
@@ -111,3 +112,23 @@ def test_delete_rename_add_glyphs_with_keys_and_undo_each(qtbot, font_window):
     for _ in range(2):
         qtbot.keyClick(font_window.grid, Qt.Key.Key_Z, Qt.KeyboardModifier.ControlModifier)
     assert font.glyph_order == new_font().glyph_order
+
+
+def test_double_click_opens_the_glyph_and_edits_redraw_its_cell(qtbot, font_window):
+    grid = font_window.grid
+    index = grid.model().index(grid.model().names.index("A"))
+    centre = grid.visualRect(index).center()
+    qtbot.mouseClick(grid.viewport(), Qt.MouseButton.LeftButton, pos=centre)  # a double-click's first click
+    qtbot.mouseDClick(grid.viewport(), Qt.MouseButton.LeftButton, pos=centre)
+    window = font_window.glyph_windows[id(font_window.doc.font.glyphs["A"])]
+    assert window.isVisible() and window.canvas.glyph is font_window.doc.font.glyphs["A"]
+    outline_box = grid.visualRect(index).adjusted(0, 0, 0, -LABEL_HEIGHT)
+    blank = grid.viewport().grab(outline_box).toImage()
+    reactivate(qtbot, window)
+    qtbot.keyClick(window.canvas, Qt.Key.Key_P)
+    canvas = window.canvas
+    for x, y in ((100, 0), (400, 0), (250, 600), (100, 0)):
+        qtbot.mouseClick(canvas, Qt.MouseButton.LeftButton, pos=canvas.to_screen(x, y).toPoint())
+    assert len(font_window.doc.font.glyphs["A"].contours) == 1
+    drawn = grid.viewport().grab(outline_box).toImage()
+    assert ink_fraction(drawn) > ink_fraction(blank) + 0.05

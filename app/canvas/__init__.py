@@ -1,0 +1,1 @@
+"""The glyph canvas: view, derived curves, selection, shape-parameter handles."""

@@ -1,0 +1,265 @@
+"""Structural edits of contours, as plain functions on the model (no Qt), used by the tools and menus.
+
+Each function changes the glyph or contour it is given in place; the caller wraps it in an undoable
+GlyphEdit. Curves come from core.splines, so that splitting and converting keep the drawn shape.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from core.geometry import RationalBezier
+from core.model import Contour, Glyph, Node, NodeType, Segment, SegmentKind
+
+CURVED = (SegmentKind.CUBIC, SegmentKind.QUADRATIC, SegmentKind.RATIONAL_CUBIC)
+
+
+def attached_handles(contour: Contour, node_index: int) -> list[tuple[int, int]]:
+    """The handles (segment, handle) that travel with a node: the first handle of the segment leaving it
+    and the last handle of the segment arriving at it, when those are separate off-curve points."""
+    out = []
+    n = len(contour.nodes)
+    leaving = node_index if (contour.closed or node_index < n - 1) else None
+    arriving = (node_index - 1) % n if (contour.closed or node_index > 0) else None
+    for seg_index, handle_pick in ((leaving, 0), (arriving, -1)):
+        if seg_index is None or seg_index >= len(contour.segments):
+            continue
+        seg = contour.segments[seg_index]
+        if seg.kind in CURVED and len(seg.handles) >= 2:
+            out.append((seg_index, handle_pick % len(seg.handles)))
+    return out
+
+
+def opposite_handle(contour: Contour, seg_index: int, handle_index: int) -> tuple[int, int, int] | None:
+    """For a handle next to a smooth node, (node, segment, handle) of the handle on the node's other side."""
+    seg = contour.segments[seg_index]
+    n = len(contour.nodes)
+    if len(seg.handles) < 2 or seg.kind not in CURVED:
+        return None
+    if handle_index == 0:
+        node = seg_index
+        other_seg = (seg_index - 1) % n if (contour.closed or seg_index > 0) else None
+        pick = -1
+    elif handle_index == len(seg.handles) - 1:
+        node = (seg_index + 1) % n
+        other_seg = node if (contour.closed or node < n - 1) else None
+        pick = 0
+    else:
+        return None
+    if other_seg is None or other_seg >= len(contour.segments) or contour.nodes[node].type == NodeType.CORNER:
+        return None
+    other = contour.segments[other_seg]
+    if other.kind not in CURVED or len(other.handles) < 2:
+        return None
+    return node, other_seg, pick % len(other.handles)
+
+
+def keep_smooth(contour: Contour, seg_index: int, handle_index: int) -> None:
+    """After a handle moved, turn the opposite handle of a smooth node to stay collinear (its length kept)."""
+    found = opposite_handle(contour, seg_index, handle_index)
+    if found is None:
+        return
+    node_index, other_seg, other_handle = found
+    node = contour.nodes[node_index]
+    hx, hy = contour.segments[seg_index].handles[handle_index]
+    dx, dy = hx - node.x, hy - node.y
+    length = math.hypot(dx, dy)
+    ox, oy = contour.segments[other_seg].handles[other_handle]
+    other_length = math.hypot(ox - node.x, oy - node.y)
+    if length > 0:
+        contour.segments[other_seg].handles[other_handle] = (
+            node.x - dx / length * other_length,
+            node.y - dy / length * other_length,
+        )
+
+
+def segment_from_curve(kind: SegmentKind, curve, params: dict[str, float]) -> Segment:
+    """A model segment of ``kind`` drawing exactly ``curve`` (a piece of a split segment)."""
+    points = [tuple(map(float, p)) for p in np.asarray(curve.points)]
+    if kind == SegmentKind.LINE:
+        return Segment(SegmentKind.LINE)
+    weights = curve.standard_form().weights if isinstance(curve, RationalBezier) else np.ones(len(points))
+    if kind == SegmentKind.CONIC:
+        return Segment(SegmentKind.CONIC, [points[1]], {"weight": float(weights[1])})
+    if kind == SegmentKind.RATIONAL_CUBIC:
+        # Sarfraz (3.1): inner weights v/3 and w/3 once the end weights are 1
+        v, w = 3.0 * float(weights[1]), 3.0 * float(weights[2])
+        return Segment(SegmentKind.RATIONAL_CUBIC, points[1:3], {**params, "v": v, "w": w})
+    return Segment(kind, points[1:-1], dict(params))
+
+
+def insert_node(contour: Contour, seg_index: int, t: float, curve) -> int:
+    """Put a new node on segment ``seg_index`` at parameter t of its curve; return the new node's index.
+    Lines, cubics, conics and hand-set rational cubics are split exactly; a scheme-driven rational cubic
+    (no handles) gets a new interpolation point and its scheme re-derives the tangents."""
+    seg = contour.segments[seg_index]
+    x, y = (float(v) for v in np.asarray(curve.point(t)))
+    if seg.kind == SegmentKind.LINE or (seg.kind == SegmentKind.RATIONAL_CUBIC and not seg.handles):
+        first, second = seg.copy(), seg.copy()
+    else:
+        a, b = curve.split(t)
+        first, second = (
+            segment_from_curve(seg.kind, a, seg.params),
+            segment_from_curve(seg.kind, b, seg.params),
+        )
+    smooth = NodeType.CORNER if seg.kind == SegmentKind.LINE else NodeType.SMOOTH
+    contour.nodes.insert(seg_index + 1, Node(x, y, smooth))
+    contour.segments[seg_index : seg_index + 1] = [first, second]
+    return seg_index + 1
+
+
+def merged_segment(first: Segment, second: Segment, start: Node, end: Node) -> Segment:
+    """One segment standing for two consecutive ones once the node between them is deleted: two lines
+    give a line, a scheme-driven rational cubic stays one, anything else becomes a cubic keeping the
+    outer handles (a missing handle sits on its node)."""
+    if first.kind == SegmentKind.LINE and second.kind == SegmentKind.LINE:
+        return Segment(SegmentKind.LINE)
+    for seg in (first, second):
+        if seg.kind == SegmentKind.RATIONAL_CUBIC and not seg.handles:
+            return seg.copy()
+    h0 = first.handles[0] if first.handles else start.pos
+    h1 = second.handles[-1] if second.handles else end.pos
+    return Segment(SegmentKind.CUBIC, [h0, h1])
+
+
+def delete_nodes(glyph: Glyph, selected: dict[int, set[int]]) -> None:
+    """Delete nodes ({contour: {node indices}}); the segments on each side merge into one. A contour left
+    with fewer than two nodes is removed."""
+    for ci in sorted(selected, reverse=True):
+        contour = glyph.contours[ci]
+        for ni in sorted(selected[ci], reverse=True):
+            n = len(contour.nodes)
+            if contour.closed:
+                before = (ni - 1) % n
+                contour.segments[before] = merged_segment(
+                    contour.segments[before],
+                    contour.segments[ni],
+                    contour.nodes[before],
+                    contour.nodes[(ni + 1) % n],
+                )
+                del contour.segments[ni]
+            elif ni == 0:
+                del contour.segments[0]
+            elif ni == n - 1:
+                del contour.segments[-1]
+            else:
+                contour.segments[ni - 1] = merged_segment(
+                    contour.segments[ni - 1],
+                    contour.segments[ni],
+                    contour.nodes[ni - 1],
+                    contour.nodes[ni + 1],
+                )
+                del contour.segments[ni]
+            del contour.nodes[ni]
+        if len(contour.nodes) < 2:
+            del glyph.contours[ci]
+        else:
+            contour.validate()
+
+
+def break_contour(glyph: Glyph, ci: int, ni: int) -> None:
+    """Cut the contour at node ni: a closed contour opens there (the node becomes both ends); an open
+    contour splits into two."""
+    contour = glyph.contours[ci]
+    node = contour.nodes[ni]
+    if contour.closed:
+        nodes = contour.nodes[ni:] + contour.nodes[:ni] + [node.copy()]
+        segments = contour.segments[ni:] + contour.segments[:ni]
+        nodes[0].type = nodes[-1].type = NodeType.CORNER
+        glyph.contours[ci] = Contour(nodes, segments, False, dict(contour.params))
+        return
+    if ni in (0, len(contour.nodes) - 1):
+        return
+    first = Contour(contour.nodes[: ni + 1], contour.segments[:ni], False, dict(contour.params))
+    second = Contour(
+        [node.copy()] + contour.nodes[ni + 1 :], contour.segments[ni:], False, dict(contour.params)
+    )
+    first.nodes[-1].type = second.nodes[0].type = NodeType.CORNER
+    glyph.contours[ci : ci + 1] = [first, second]
+
+
+def _coincide(a: Node, b: Node) -> bool:
+    return math.isclose(a.x, b.x, abs_tol=1e-9) and math.isclose(a.y, b.y, abs_tol=1e-9)
+
+
+def join_contours(glyph: Glyph, end_a: tuple[int, int], end_b: tuple[int, int]) -> None:
+    """Join two end nodes of open contours (contour, node). The same contour's two ends close it; ends of
+    different contours make one contour. Coincident ends merge into one node, others get a line."""
+    (ca, na), (cb, nb) = end_a, end_b
+    a, b = glyph.contours[ca], glyph.contours[cb]
+    if a.closed or b.closed:
+        raise ValueError("only open contours can be joined")
+    for c, n in ((a, na), (b, nb)):
+        if n not in (0, len(c.nodes) - 1):
+            raise ValueError("only the end nodes of open contours can be joined")
+    if ca == cb:
+        if _coincide(a.nodes[0], a.nodes[-1]):
+            last = a.nodes.pop()
+            a.nodes[0].type = last.type if last.type != NodeType.CORNER else a.nodes[0].type
+        else:
+            a.segments.append(Segment(SegmentKind.LINE))
+        a.closed = True
+        a.validate()
+        return
+    first = a if na == len(a.nodes) - 1 else a.reversed()
+    second = b if nb == 0 else b.reversed()
+    nodes = [n.copy() for n in first.nodes]
+    segments = [s.copy() for s in first.segments]
+    if _coincide(first.nodes[-1], second.nodes[0]):
+        nodes.pop()
+    else:
+        segments.append(Segment(SegmentKind.LINE))
+    nodes += [n.copy() for n in second.nodes]
+    segments += [s.copy() for s in second.segments]
+    joined = Contour(nodes, segments, False, dict(a.params))
+    glyph.contours[min(ca, cb)] = joined
+    del glyph.contours[max(ca, cb)]
+
+
+def _tangent_apex(p0, d0, p1, d1) -> tuple[float, float] | None:
+    """Where the end tangents of a segment meet, when they meet ahead of the start and behind the end."""
+    matrix = np.array([[d0[0], -d1[0]], [d0[1], -d1[1]]], dtype=float)
+    if abs(np.linalg.det(matrix)) < 1e-9 * (np.linalg.norm(d0) * np.linalg.norm(d1) + 1e-12):
+        return None
+    s, u = np.linalg.solve(matrix, np.asarray(p1, float) - np.asarray(p0, float))
+    if s <= 0 or u <= 0:
+        return None
+    x, y = np.asarray(p0, float) + s * np.asarray(d0, float)
+    return float(x), float(y)
+
+
+def convert_segment(contour: Contour, seg_index: int, kind: SegmentKind, curve) -> None:
+    """Change a segment's kind, keeping its shape as far as the new kind can: end tangents are taken from
+    the current curve (Hermite handles for a cubic, the tangents' intersection as a conic's apex)."""
+    seg = contour.segments[seg_index]
+    if seg.kind == kind:
+        return
+    start, end = contour.segment_ends(seg_index)
+    p0, p1 = np.array(start.pos), np.array(end.pos)
+    d0, d1 = np.asarray(curve.derivative(0.0), float), np.asarray(curve.derivative(1.0), float)
+    if kind == SegmentKind.LINE:
+        new = Segment(SegmentKind.LINE)
+    elif kind == SegmentKind.RATIONAL_CUBIC:
+        new = Segment(SegmentKind.RATIONAL_CUBIC, [], {"v": 3.0, "w": 3.0})
+    elif kind == SegmentKind.CUBIC:
+        h0, h1 = p0 + d0 / 3.0, p1 - d1 / 3.0
+        new = Segment(SegmentKind.CUBIC, [tuple(map(float, h0)), tuple(map(float, h1))])
+    else:  # conic or quadratic: one apex
+        apex = _tangent_apex(p0, d0, p1, d1)
+        if apex is None:
+            chord = p1 - p0
+            normal = np.array([-chord[1], chord[0]]) / 2.0
+            apex = tuple(map(float, (p0 + p1) / 2 + normal))
+        if kind == SegmentKind.QUADRATIC:
+            new = Segment(SegmentKind.QUADRATIC, [apex])
+        else:
+            middle = (p0 + p1) / 2
+            axis = np.asarray(apex) - middle
+            along = float(
+                np.dot(np.asarray(curve.point(0.5), float) - middle, axis) / max(np.dot(axis, axis), 1e-12)
+            )
+            along = min(max(along, 0.01), 0.99)
+            new = Segment(SegmentKind.CONIC, [apex], {"weight": along / (1 - along)})
+    contour.segments[seg_index] = new

@@ -1,0 +1,1 @@
+"""Dock panels: the inspector, tracing parameters, text preview."""

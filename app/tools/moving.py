@@ -1,0 +1,41 @@
+"""Moving selected nodes and handles: a node carries its attached handles, a lone handle at a smooth
+node turns the opposite handle with it. Positions are set from where the drag started, so rounding
+(snapping) never accumulates. ``move_by`` reports what the scene must refit: nodes that moved (a
+position-only refit) and contours whose handles moved (those are derived again)."""
+
+from __future__ import annotations
+
+from app.canvas.selection import Selection
+from app.editing import attached_handles, keep_smooth
+from core.model import Glyph
+
+
+class PointMover:
+    def __init__(self, glyph: Glyph, selection: Selection) -> None:
+        self.glyph = glyph
+        handles = set(selection.handles)
+        for ci, ni in selection.nodes:
+            handles |= {(ci, si, hi) for si, hi in attached_handles(glyph.contours[ci], ni)}
+        self.nodes = {(ci, ni): glyph.contours[ci].nodes[ni].pos for ci, ni in selection.nodes}
+        self.handles = {(ci, si, hi): glyph.contours[ci].segments[si].handles[hi] for ci, si, hi in handles}
+        self.lone_handle = (
+            next(iter(selection.handles)) if not selection.nodes and len(handles) == 1 else None
+        )
+        self.changed: dict[int, set[int]] = {}
+        for ci, ni in self.nodes:
+            self.changed.setdefault(ci, set()).add(ni)
+        self.handle_contours = {ci for ci, _si, _hi in self.handles}
+
+    def move_by(self, dx: float, dy: float) -> tuple[dict[int, set[int]], set[int]]:
+        """Put everything at its start position plus (dx, dy).
+        Returns ({contour: nodes moved}, {contours whose handles moved})."""
+        contours = self.glyph.contours
+        for (ci, ni), (x, y) in self.nodes.items():
+            node = contours[ci].nodes[ni]
+            node.x, node.y = x + dx, y + dy
+        for (ci, si, hi), (x, y) in self.handles.items():
+            contours[ci].segments[si].handles[hi] = (x + dx, y + dy)
+        if self.lone_handle is not None:
+            ci, si, hi = self.lone_handle
+            keep_smooth(contours[ci], si, hi)
+        return self.changed, self.handle_contours
