@@ -13,8 +13,9 @@ import numpy as np
 
 def bernstein(n: int, x) -> np.ndarray:
     """Bernstein basis values B_i^n(x), shape (n+1,) + shape(x)."""
-    x = np.asarray(x, float)
-    return np.array([comb(n, i) * x**i * (1 - x) ** (n - i) for i in range(n + 1)])
+    x = np.asarray(x, float)[None]
+    i = np.arange(n + 1).reshape((-1,) + (1,) * (x.ndim - 1))
+    return np.array([comb(n, k) for k in range(n + 1)]).reshape(i.shape) * x**i * (1 - x) ** (n - i)
 
 
 def evaluate(b: np.ndarray, u, v) -> np.ndarray:

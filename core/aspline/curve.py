@@ -124,18 +124,24 @@ class ImplicitArc:
         return float(p[:, 0].min()), float(p[:, 1].min()), float(p[:, 0].max()), float(p[:, 1].max())
 
     def nearest(self, p) -> tuple[float, float]:
-        """(t, distance) of the arc point nearest p: best of 129 samples, then golden-section search."""
+        """(t, distance) of the arc point nearest p: best of 129 samples, then Newton's method on
+        (x(t) - p) . x'(t) = 0 kept inside the neighbouring samples."""
         p = np.asarray(p, float)
-        t = np.linspace(0.0, 1.0, 129)
-        i = int(np.argmin(np.hypot(*(self.point(t) - p).T)))
-        lo, hi = t[max(i - 1, 0)], t[min(i + 1, len(t) - 1)]
-        g = (np.sqrt(5) - 1) / 2
-        for _ in range(60):
-            a, c = hi - g * (hi - lo), lo + g * (hi - lo)
-            da, dc = (float(np.hypot(*(self.point(x) - p))) for x in (a, c))
-            lo, hi = (lo, c) if da < dc else (a, hi)
-        tb = 0.5 * (lo + hi)
-        return float(tb), float(np.hypot(*(self.point(tb) - p)))
+        if p.shape != (2,):
+            raise ValueError(f"nearest() takes one point (x, y), got shape {p.shape}")
+        grid = np.linspace(0.0, 1.0, 129)
+        i = int(np.argmin(np.hypot(*(self.point(grid) - p).T)))
+        lo, hi = grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]
+        t = grid[i]
+        for _ in range(20):
+            r, d1, d2 = self.point(t) - p, self.derivative(t), self.derivative(t, 2)
+            slope = d1 @ d1 + r @ d2
+            step = t - (r @ d1) / slope if slope > 0 else 0.5 * (lo + hi)
+            step = float(np.clip(step, lo, hi))
+            if abs(step - t) < 1e-14:
+                break
+            t = step
+        return float(t), float(np.hypot(*(self.point(t) - p)))
 
     def distance(self, xy: np.ndarray) -> np.ndarray:
         """First-order distance |F| / |grad F| of xy points (N, 2) from the implicit curve F = 0."""

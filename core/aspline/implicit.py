@@ -3,8 +3,8 @@
 A D4 piece is crossed once by every line parallel to a side of its cell (digest §2.6), so u + v grows
 strictly along it: each anti-diagonal u + v = 2 tau meets it once. tau in [0, 1] is the curve
 parameter; the point is the one root on that line (the paper's one-quadratic-per-scan-line idea,
-L328-330, along the other diagonal), found by bisection. For Thm 4.3 with b20 <= 0 only the part in
-the triangle u <= v is the piece, and the root is sought there (L330).
+L328-330, along the other diagonal), found by a bracketed Newton iteration. For Thm 4.3 with
+b20 <= 0 only the part in the triangle u <= v is the piece, and the root is sought there (L330).
 
 ``subdivision_points`` is the paper's display by recursive subdivision (L332, digest §5.4).
 """
@@ -18,17 +18,28 @@ from core.aspline.cell import Cell
 
 
 def solve(b: np.ndarray, tau, triangle: bool) -> np.ndarray:
-    """Cell parameters (..., 2) of the piece on the lines u + v = 2 tau."""
+    """Cell parameters (..., 2) of the piece on the lines u + v = 2 tau: Newton's method on
+    f(u) = G(u, 2 tau - u) kept inside a shrinking sign-change bracket (bisection where Newton leaves it)."""
     tau = np.clip(np.asarray(tau, float), 0.0, 1.0)
     lo = np.maximum(0.0, 2 * tau - 1)
     hi = tau.copy() if triangle else np.minimum(1.0, 2 * tau)
     sign_lo = np.sign(bernstein.evaluate(b, lo, 2 * tau - lo))
-    for _ in range(60):
-        mid = 0.5 * (lo + hi)
-        same = np.sign(bernstein.evaluate(b, mid, 2 * tau - mid)) == sign_lo
-        lo = np.where(same, mid, lo)
-        hi = np.where(same, hi, mid)
+    du, dv = bernstein.diff_u(b), bernstein.diff_v(b)
     u = 0.5 * (lo + hi)
+    for _ in range(100):
+        v = 2 * tau - u
+        f = bernstein.evaluate(b, u, v)
+        slope = bernstein.evaluate(du, u, v) - bernstein.evaluate(dv, u, v)
+        below = np.sign(f) == sign_lo
+        lo, hi = np.where(below, u, lo), np.where(below, hi, u)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = u - f / slope
+        nxt = np.where((step > lo) & (step < hi), step, 0.5 * (lo + hi))
+        nxt = np.where(f == 0, u, nxt)
+        done = np.all((np.abs(nxt - u) <= 1e-14) | (hi - lo <= 1e-14))
+        u = nxt
+        if done:
+            break
     u = np.where(tau <= 0.0, 0.0, np.where(tau >= 1.0, 1.0, u))
     return np.stack([u, 2 * tau - u], axis=-1)
 
