@@ -93,6 +93,33 @@ def test_global_tension_tends_to_the_chord_weighted_tangents():
     assert np.allclose(d, expected, atol=1e-6)
 
 
+def test_global_bias_limit():
+    """T-3.3: v = 2.5 w, w = 1e7: D_i -> (b h_i Delta_{i-1} + h_{i-1} Delta_i)/(h_i + b h_{i-1}), (3.30)."""
+    pts = blob(10, seed=8)
+    b = 2.5
+    curves = build_contour(spline(pts, shape=[(b * 1e7, 1e7)] * 10))
+    d = tangents_of(curves, pts, True)
+    t, p = knots(pts, True)
+    h = np.diff(t)
+    delta = np.diff(p, axis=0) / h[:, None]
+    hm = np.roll(h, 1)
+    expected = (b * h[:, None] * np.roll(delta, 1, axis=0) + hm[:, None] * delta) / (h + b * hm)[:, None]
+    assert np.allclose(d, expected, atol=1e-5)
+
+
+def test_a_local_parameter_change_decays_like_the_cubic_spline():
+    """T-3.5: r = 3, one r_k -> 200: the tangent change falls by about 2 - sqrt(3) = 0.27 per knot."""
+    a = np.linspace(0, 2 * np.pi, 30, endpoint=False)
+    pts = np.column_stack([300 * np.cos(a), 200 * np.sin(a)])
+    base = tangents_of(build_contour(spline(pts, knots="uniform")), pts, True)
+    shape = [(3.0, 3.0)] * 30
+    shape[10] = (200.0, 200.0)
+    bumped = tangents_of(build_contour(spline(pts, shape=shape, knots="uniform")), pts, True)
+    change = np.hypot(*(bumped - base).T)
+    ratios = change[12:17] / change[11:16]
+    assert np.all((ratios > 0.2) & (ratios < 0.35))
+
+
 def test_interval_bias_limits():
     """T-3.4: w_k = 1e8, v_k = 2 w_k, others 3: D_k -> Delta_k / 2 and D_{k+1} -> 2 Delta_k (3.33)."""
     pts = blob(9, seed=3)

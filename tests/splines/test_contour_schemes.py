@@ -7,7 +7,19 @@ from core.model import Contour, Node, NodeType, Segment, SegmentKind
 from core.splines import TANGENT_METHODS, SplineContour, build_contour
 
 K = SegmentKind
-KINDS = ["auto", "auto", "auto", "line", "radius", "weight", "cubic", "tangent_arc", "hand_rational"]
+KINDS = [
+    "auto",
+    "auto",
+    "auto",
+    "line",
+    "radius",
+    "weight",
+    "cubic",
+    "tangent_arc",
+    "hand_rational",
+    "centre",
+    "through",
+]
 
 
 def star(rng, n, scale=1.0):
@@ -29,6 +41,14 @@ def make_segment(kind, rng, f0, f1, c2):
     if kind == "weight":
         apex = (f0 + f1) / 2 + rng.uniform(0.1, 0.5) * normal
         return Segment(K.CONIC, [tuple(apex)], {"weight": rng.uniform(0.3, 2)})
+    if kind == "centre":
+        centre = (f0 + f1) / 2 - rng.uniform(0.2, 2) * normal
+        return Segment(K.CONIC, [], {"centre_x": centre[0], "centre_y": centre[1]})
+    if kind == "through":
+        point = (f0 + f1) / 2 + rng.uniform(0.05, 0.4) * normal
+        return Segment(
+            K.CONIC, [], {"weight": rng.uniform(0.3, 2), "through_x": point[0], "through_y": point[1]}
+        )
     if kind == "tangent_arc":
         return Segment(K.CONIC, [], {"tangent_arc": 1.0})
     handles = [tuple(f0 + chord / 3 + 0.2 * normal), tuple(f1 - chord / 3 + 0.2 * normal)]
@@ -213,3 +233,20 @@ def test_large_tension_reaches_the_chord():
         d = np.array([400 - 300, 200]) / np.hypot(100, 200)
         offset = (p - [300, 0]) @ np.array([-d[1], d[0]])
         assert np.abs(offset).max() < 1e-5
+
+
+@pytest.mark.parametrize(
+    "types",
+    [
+        "gsssggs",  # g2 blocks, one wrapping round node 0
+        "ggggggg",  # every node g2: the C1 scheme solves the whole cycle
+    ],
+)
+def test_closed_c1_contour_with_g2_blocks(types, valid):
+    rng = np.random.default_rng(11)
+    pts = star(rng, len(types))
+    kind = {"g": NodeType.G2, "s": NodeType.SMOOTH}
+    nodes = [Node(float(x), float(y), kind[t]) for (x, y), t in zip(pts, types, strict=True)]
+    contour = Contour(nodes, [Segment(K.RATIONAL_CUBIC) for _ in nodes], True, {"continuity": "c1"})
+    curves = build_contour(contour)
+    valid(contour, curves)
