@@ -17,11 +17,24 @@ import numpy as np
 
 from core.model import Contour, NodeType, SegmentKind
 from core.splines import conics
-from core.splines.ends import end_derivative
 from core.splines.parameters import ConicSpec, Settings, conic_spec, is_auto, settings, shape
-from core.splines.runs import RunPlan, fit_run, plan_run, points_only_end
+from core.splines.runs import RunPlan, end_tangent, fit_run, plan_run, points_only_end
 
 Controls = tuple[np.ndarray, np.ndarray | None]  # control points, weights (None: polynomial)
+
+
+def _aspline_curve(start, end, segment):
+    """An A-spline piece (core.aspline, Bajaj-Xu) as a curve: RationalBezier or ImplicitArc."""
+    from core.aspline.curve import curve_of
+    from core.aspline.segment import piece_of
+
+    return curve_of(piece_of(start, end, segment))
+
+
+# Segment kinds whose curve another package builds from the segment's own data: kind -> function of
+# (start, end, segment) returning a curve of the core.geometry protocol. The schemes treat them like any
+# self-determined segment: their end tangents (and curvatures, at g2 nodes) clamp the neighbouring runs.
+EXTERNAL_KINDS = {"aspline": _aspline_curve}
 
 
 @dataclass(slots=True)
@@ -144,8 +157,7 @@ def fit(contour: Contour, p: Plan, f: np.ndarray) -> Fit:
             raise ValueError("segment 0: a circular arc by tangent needs a segment before it")
         prev = (i - 1) % p.nseg
         if controls[prev] is not None:
-            pts, wts = controls[prev]
-            t = end_derivative(pts, np.ones(len(pts)) if wts is None else wts, True)
+            t, _ = end_tangent(controls[prev], True)
         else:
             k, _ = p.run_of[prev]
             t = points_only_end(p.runs[k], f)
@@ -173,7 +185,7 @@ def _conic_controls(apex_weight: tuple[np.ndarray, float], f0: np.ndarray, f1: n
     return np.vstack([f0, apex, f1]), np.array([1.0, weight, 1.0])
 
 
-def _fixed_controls(contour: Contour, f: np.ndarray, i: int, spec: ConicSpec | None) -> Controls:
+def _fixed_controls(contour: Contour, f: np.ndarray, i: int, spec: ConicSpec | None):
     seg = contour.segments[i]
     f0, f1 = f[i], f[(i + 1) % len(f)]
     kind = seg.kind
@@ -189,6 +201,10 @@ def _fixed_controls(contour: Contour, f: np.ndarray, i: int, spec: ConicSpec | N
             raise ValueError(f"a rational cubic takes 0 or 2 handles, has {len(seg.handles)}")
         v, w = shape(seg)
         return np.vstack([f0, np.asarray(seg.handles, float), f1]), np.array([1.0, v / 3, w / 3, 1.0])
+    if kind in EXTERNAL_KINDS:
+        return EXTERNAL_KINDS[kind](tuple(f0), tuple(f1), seg)
+    if kind != SegmentKind.CONIC:
+        raise ValueError(f"unknown segment kind {kind!r}")
     val = spec.values
     if spec.form == "radius":
         made = conics.radius_arc(f0, f1, val["radius"])

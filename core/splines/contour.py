@@ -9,7 +9,10 @@ from core.model import Contour, SegmentKind
 from core.splines.assembly import Fit, fit, plan, segment_controls
 
 
-def _curve(kind: SegmentKind, points: np.ndarray, weights: np.ndarray | None):
+def _curve(kind: SegmentKind, data):
+    if not isinstance(data, tuple):
+        return data  # a curve built by another package (assembly.EXTERNAL_KINDS)
+    points, weights = data
     if kind == SegmentKind.LINE:
         return Line(points[0], points[1])
     if weights is None:
@@ -30,7 +33,7 @@ def build_contour(contour: Contour) -> list:
     """
     p = plan(contour)
     data = fit(contour, p, _positions(contour))
-    return [_curve(s.kind, *segment_controls(p, data, i)) for i, s in enumerate(contour.segments)]
+    return [_curve(s.kind, segment_controls(p, data, i)) for i, s in enumerate(contour.segments)]
 
 
 class SplineContour:
@@ -59,7 +62,7 @@ class SplineContour:
     def curves(self) -> list:
         for i, c in enumerate(self._curves):
             if c is None:
-                self._curves[i] = _curve(self._kinds[i], *segment_controls(self._plan, self._fit, i))
+                self._curves[i] = _curve(self._kinds[i], segment_controls(self._plan, self._fit, i))
         return self._curves
 
     def update(self, changed_node_indices) -> list[int]:
@@ -80,8 +83,10 @@ class SplineContour:
             diff |= (w_new != w_old).any(axis=1)
             changed.extend(rp.segments[diff].tolist())
         for i in self._plan.fixed + self._plan.arcs:
-            (pa, wa), (pb, wb) = old.controls[i], new.controls[i]
-            if not np.array_equal(pa, pb) or not (wa is wb or np.array_equal(wa, wb)):
+            a, b = old.controls[i], new.controls[i]
+            if not isinstance(a, tuple):
+                changed.append(i)  # a curve built elsewhere: always refreshed
+            elif not np.array_equal(a[0], b[0]) or not (a[1] is b[1] or np.array_equal(a[1], b[1])):
                 changed.append(i)
         changed.sort()
         for i in changed:

@@ -109,6 +109,24 @@ def plan_run(
     return RunPlan(segs, nodes, cyclic, v[segs], w[segs], ends, c2_rows, local_rows, smooth, g2, s)
 
 
+def end_tangent(data, at_end: bool) -> tuple[np.ndarray, float]:
+    """A fixed segment's derivative at its start (or end) and its chord length; ``data`` is control data
+    (points, weights or None) or, for kinds built elsewhere, a curve of the core.geometry protocol."""
+    if isinstance(data, tuple):
+        pts, wts = data
+        wts = np.ones(len(pts)) if wts is None else wts
+        return end_derivative(pts, wts, at_end), float(np.hypot(*(pts[-1] - pts[0])))
+    return np.asarray(data.derivative(1.0 if at_end else 0.0)), float(np.hypot(*(data.end - data.start)))
+
+
+def end_kappa(data, at_end: bool) -> float:
+    """A fixed segment's signed curvature at its start (or end), Farin (11.9) on control data."""
+    if isinstance(data, tuple):
+        pts, wts = data
+        return end_curvature(pts, np.ones(len(pts)) if wts is None else wts, at_end)
+    return float(data.curvature(1.0 if at_end else 0.0))
+
+
 def knots(chords: np.ndarray, s: Settings) -> np.ndarray:
     """Knot intervals h_i: chord lengths in the C2 scheme by default, else the book's unit spacing."""
     if s.continuity == "c2" and s.knots == "chord":
@@ -141,21 +159,19 @@ def fit_run(rp: RunPlan, f: np.ndarray, controls: list) -> tuple[np.ndarray, np.
     for e in rp.ends:
         if e.kind == "free":
             continue
-        npts, nwts = controls[e.neighbour]
-        nwts = np.ones(len(npts)) if nwts is None else nwts
         at_end = e.row == 0
-        nchord = float(np.hypot(*(npts[-1] - npts[0])))
-        if nchord == 0.0:
+        derivative, chord = end_tangent(controls[e.neighbour], at_end)
+        if chord == 0.0:
             raise ValueError(f"node {e.node}: the neighbouring segment has zero length")
         seg_j = 0 if e.row == 0 else m - 1
-        dn = end_derivative(npts, nwts, at_end) / nchord * (chords[seg_j] / h[seg_j])
+        dn = derivative / chord * (chords[seg_j] / h[seg_j])
         if e.kind == "clamp":
             d[e.row] = dn
             continue
         length = float(np.hypot(*dn))
         if length == 0.0:
             raise ValueError(f"node {e.node}: the neighbouring segment has no tangent there")
-        g2end.append((e.row, dn / length, end_curvature(npts, nwts, at_end), length))
+        g2end.append((e.row, dn / length, end_kappa(controls[e.neighbour], at_end), length))
     for e in rp.ends:
         if e.kind == "free" and not e.natural:
             d[e.row] = _free_end(rp, e, pts, f, h, d)

@@ -250,3 +250,28 @@ def test_closed_c1_contour_with_g2_blocks(types, valid):
     contour = Contour(nodes, [Segment(K.RATIONAL_CUBIC) for _ in nodes], True, {"continuity": "c1"})
     curves = build_contour(contour)
     valid(contour, curves)
+
+
+def test_segments_built_elsewhere_clamp_their_neighbours(monkeypatch, valid):
+    """A kind another package builds (A-splines) fixes its end tangents and curvatures like a conic."""
+    from core.geometry import RationalBezier
+    from core.splines import assembly
+
+    def bulge(start, end, segment):
+        mid = (np.asarray(start) + np.asarray(end)) / 2 + np.array([0.0, -60.0])
+        return RationalBezier([start, mid, end], [1.0, 0.8, 1.0])
+
+    monkeypatch.setitem(assembly.EXTERNAL_KINDS, "bulge", bulge)
+    pts = [(0, 0), (300, 0), (380, 150), (150, 300)]
+    types = [NodeType.G2, NodeType.SMOOTH, NodeType.SMOOTH, NodeType.SMOOTH]
+    segs = [Segment("bulge")] + [Segment(K.RATIONAL_CUBIC) for _ in range(3)]
+    for continuity in ("c1", "c2"):
+        contour = Contour(
+            [Node(x, y, t) for (x, y), t in zip(pts, types, strict=True)],
+            segs,
+            True,
+            {"continuity": continuity},
+        )
+        curves = build_contour(contour)
+        assert type(curves[0]) is RationalBezier
+        valid(contour, curves)
