@@ -24,6 +24,17 @@ def line_distances(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarr
     return np.abs(chord[0] * rel[..., 1] - chord[1] * rel[..., 0]) / length
 
 
+def segment_distances(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distances of points to the line segment a-b (to the nearer end beyond either end)."""
+    points = np.asarray(points, dtype=float)
+    a = np.asarray(a, dtype=float)
+    chord = np.asarray(b, dtype=float) - a
+    sq = float(chord @ chord)
+    t = np.clip((points - a) @ chord / sq, 0.0, 1.0) if sq > 0 else np.zeros(len(points))
+    gap = points - (a + t[:, None] * chord)
+    return np.hypot(gap[:, 0], gap[:, 1])
+
+
 @dataclass(frozen=True)
 class ApproximationError:
     """The figures of Sarfraz Tables 12.1-12.6 for one polygon on one boundary."""
