@@ -34,10 +34,12 @@ BIG = 1e3
 
 def clamp_bounds(lo: float, hi: float) -> tuple[float, float]:
     """A closed sub-interval of the open admissible interval (lo, hi)."""
+    if not (np.isfinite(lo) or np.isfinite(hi)):
+        return -BIG, BIG
     lo_c = lo + MARGIN * max(1.0, abs(lo)) if np.isfinite(lo) else None
     hi_c = hi - MARGIN * max(1.0, abs(hi)) if np.isfinite(hi) else None
     if lo_c is None:
-        lo_c = hi_c - BIG * max(1.0, abs(hi_c)) if hi_c is not None else -BIG
+        lo_c = hi_c - BIG * max(1.0, abs(hi_c))
     if hi_c is None:
         hi_c = lo_c + BIG * max(1.0, abs(lo_c))
     return lo_c, hi_c

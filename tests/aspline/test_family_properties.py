@@ -39,9 +39,11 @@ def edges(draw, convex: bool, g2: bool = False):
 
 def value_in(family, edge, size, x):
     """A parameter inside the admissible interval, spread by x in [0, 1]."""
-    lo, hi = clamp_bounds(*interval(family, edge, size))
-    lo, hi = max(lo, hi - 60.0), min(hi, lo + 60.0)
-    return lo + x * (hi - lo)
+    lo, hi = interval(family, edge, size)
+    c_lo, c_hi = clamp_bounds(lo, hi)
+    c_lo = c_lo if np.isfinite(lo) else c_hi - 60.0
+    c_hi = c_hi if np.isfinite(hi) else c_lo + 60.0
+    return c_lo + x * (c_hi - c_lo)
 
 
 def inflections(curve) -> int:
