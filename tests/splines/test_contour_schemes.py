@@ -91,6 +91,11 @@ def test_every_scheme_interpolates_and_keeps_its_promises(contour, valid):
     valid(contour, curves)
 
 
+def outline(pts, types, segs, continuity, closed=True):
+    nodes = [Node(x, y, t) for (x, y), t in zip(pts, types, strict=True)]
+    return Contour(nodes, segs, closed, {"continuity": continuity})
+
+
 def mixed(continuity):
     """A closed outline with a stem line, a g2 join, an arc by radius, an arc by tangent and a conic."""
     pts = [(0, 0), (300, 0), (450, 120), (400, 300), (200, 350), (50, 200), (-20, 90)]
@@ -105,8 +110,7 @@ def mixed(continuity):
         Segment(K.RATIONAL_CUBIC),
         Segment(K.RATIONAL_CUBIC),
     ]
-    nodes = [Node(x, y, ty) for (x, y), ty in zip(pts, types, strict=True)]
-    return Contour(nodes, segs, True, {"continuity": continuity})
+    return outline(pts, types, segs, continuity)
 
 
 @pytest.mark.parametrize("continuity", ["c1", "c2"])
@@ -124,12 +128,7 @@ def test_g2_next_to_a_line_makes_zero_curvature(valid):
     types = [NodeType.CORNER, NodeType.G2, NodeType.SMOOTH, NodeType.SMOOTH, NodeType.SMOOTH]
     segs = [Segment(K.LINE)] + [Segment(K.RATIONAL_CUBIC) for _ in range(4)]
     for continuity in ("c1", "c2"):
-        contour = Contour(
-            [Node(x, y, ty) for (x, y), ty in zip(pts, types, strict=True)],
-            segs,
-            True,
-            {"continuity": continuity},
-        )
+        contour = outline(pts, types, segs, continuity)
         curves = build_contour(contour)
         valid(contour, curves)
         assert abs(curves[1].curvature(0.0)) < 1e-12
@@ -266,12 +265,7 @@ def test_segments_built_elsewhere_clamp_their_neighbours(monkeypatch, valid):
     types = [NodeType.G2, NodeType.SMOOTH, NodeType.SMOOTH, NodeType.SMOOTH]
     segs = [Segment("bulge")] + [Segment(K.RATIONAL_CUBIC) for _ in range(3)]
     for continuity in ("c1", "c2"):
-        contour = Contour(
-            [Node(x, y, t) for (x, y), t in zip(pts, types, strict=True)],
-            segs,
-            True,
-            {"continuity": continuity},
-        )
+        contour = outline(pts, types, segs, continuity)
         curves = build_contour(contour)
         assert type(curves[0]) is RationalBezier
         valid(contour, curves)
