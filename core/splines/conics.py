@@ -115,6 +115,8 @@ def elliptic_arc(
 
     t0, t1 = tangent(ts), tangent(te)
     det = _cross(t0, t1)
+    if abs(det) <= _EPS * float(np.hypot(*t0) * np.hypot(*t1)):
+        raise ValueError("the ellipse's tangents at the two nodes are parallel: put a node in between")
     s_par = _cross(f1 - f0, t1) / det
     u_pt = f0 + s_par * t0
     tm = ts + 0.5 * sweep
@@ -128,6 +130,8 @@ def elliptic_arc(
     u = c / (1.0 + c)
     us = u_pt - s_pt
     gamma = float(((1 - u) ** 2 * (s_pt - f0) + u * u * (s_pt - f1)) @ us) / (u * (1 - u) * float(us @ us))
+    if not gamma > 0.0:
+        raise ValueError("the nodes lie too far off the ellipse for an arc of it to join them")
     return u_pt, 0.5 * gamma
 
 

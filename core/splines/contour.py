@@ -9,7 +9,14 @@ from core.model import Contour, SegmentKind
 from core.splines.assembly import Fit, fit, plan, segment_controls
 
 
-def _curve(kind: SegmentKind, data):
+def _curve(kind: SegmentKind, data, index: int):
+    try:
+        return _make(kind, data)
+    except ValueError as exc:
+        raise ValueError(f"segment {index}: {exc}") from None
+
+
+def _make(kind: SegmentKind, data):
     if not isinstance(data, tuple):
         return data  # a curve built by another package (assembly.EXTERNAL_KINDS)
     points, weights = data
@@ -33,7 +40,7 @@ def build_contour(contour: Contour) -> list:
     """
     p = plan(contour)
     data = fit(contour, p, _positions(contour))
-    return [_curve(s.kind, segment_controls(p, data, i)) for i, s in enumerate(contour.segments)]
+    return [_curve(s.kind, segment_controls(p, data, i), i) for i, s in enumerate(contour.segments)]
 
 
 class SplineContour:
@@ -62,7 +69,7 @@ class SplineContour:
     def curves(self) -> list:
         for i, c in enumerate(self._curves):
             if c is None:
-                self._curves[i] = _curve(self._kinds[i], segment_controls(self._plan, self._fit, i))
+                self._curves[i] = _curve(self._kinds[i], segment_controls(self._plan, self._fit, i), i)
         return self._curves
 
     def update(self, changed_node_indices) -> list[int]:

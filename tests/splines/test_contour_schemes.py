@@ -269,3 +269,35 @@ def test_segments_built_elsewhere_clamp_their_neighbours(monkeypatch, valid):
         curves = build_contour(contour)
         assert type(curves[0]) is RationalBezier
         valid(contour, curves)
+
+
+def test_conic_joins_are_c1_in_the_chord_length_parameter():
+    """(5.13)-(5.14) with h: the cubic's derivative over its knot interval equals the conic's over its own."""
+    pts = [(0, 0), (300, 0), (420, 160), (200, 330), (-60, 180)]
+    segs = [Segment(K.RATIONAL_CUBIC) for _ in pts]
+    segs[2] = Segment(K.CONIC, [], {"radius": 260.0})
+    contour = outline(pts, [NodeType.SMOOTH] * 5, segs, "c2")
+    curves = build_contour(contour)
+    chord = [np.hypot(*(c.end - c.start)) for c in curves]
+    assert np.allclose(curves[1].derivative(1.0) / chord[1], curves[2].derivative(0.0) / chord[2], atol=1e-12)
+    assert np.allclose(curves[2].derivative(1.0) / chord[2], curves[3].derivative(0.0) / chord[3], atol=1e-12)
+
+
+def test_g2_joins_meet_farins_ratio_condition():
+    """Farin (12.5): at a G2 join of two cubics, with d where lines b1b2 and c1c2 meet,
+    ratio(b2, b3, c1)^2 = ratio(b1, b2, d) * ratio(d, c1, c2)."""
+    pts = [(0, 0), (300, -40), (460, 120), (330, 320), (80, 260)]
+    contour = outline(pts, [NodeType.G2] * 5, [Segment(K.RATIONAL_CUBIC) for _ in pts], "c1")
+    curves = build_contour(contour)
+    for k in range(5):
+        b, c = curves[k - 1].points, curves[k].points
+        # d = b1 + s (b2 - b1) = c1 + u (c2 - c1)
+        s, u = np.linalg.solve(np.column_stack([b[2] - b[1], c[1] - c[2]]), c[1] - b[1])
+        d = b[1] + s * (b[2] - b[1])
+
+        def ratio(p, q, r):
+            return np.hypot(*(q - p)) / np.hypot(*(r - q))
+
+        assert ratio(b[2], b[3], c[1]) ** 2 == pytest.approx(
+            ratio(b[1], b[2], d) * ratio(d, c[1], c[2]), rel=1e-9
+        )
