@@ -7,7 +7,7 @@ approximated on its own.
 
 Step I (SegAppxC / SegAppxA): walking forward (backward) from the segment's start (end), each line is
 extended BP by BP as far as its points stay within squared distance < eps of it (distance to the line
-segment between the two ends: with the infinite line, 3 fewer table rows reproduce), looking ahead while
+segment between the two ends: with the infinite line, 2 fewer table rows reproduce), looking ahead while
 the deviation is below 2*eps. The seed's loop conditions are garbled (digest §2.9). Read literally
 (`tighten=False`, the default) the outer loop keeps its first approximation; the digest's variant B
 (`tighten=True`) tightens eps to the max squared error achieved and repeats while the number of points
