@@ -14,7 +14,9 @@ import sys
 from core.errors import GlyphsmithError
 
 # name -> module; add one line per subcommand.
-SUBCOMMANDS: dict[str, str] = {}
+SUBCOMMANDS: dict[str, str] = {
+    "trace": "core.commands.trace",
+}
 
 
 def main(argv: list[str]) -> int:

@@ -1,0 +1,136 @@
+"""Stage 3: closed boundaries of the ink, sub-pixel, with holes, oriented as fonts want them.
+
+Marching squares on the level field (Lorensen & Cline's cell cases in 2-D): every boundary vertex lies on the
+segment between two neighbouring pixel centres where the field changes sign, placed by linear interpolation
+of the field. On a gray (anti-aliased) image that is the iso-contour at the threshold, good to about a
+tenth of a pixel; on a binary image it is the midpoint between an ink and a paper centre, the best a binary
+pixel can say.
+Diagonal (saddle) cells join the ink, as 8-connected ink does in findContours.
+
+Coordinates are the image's pixel frame: x right, y down, pixel (i, j) is the square [j, j+1] x [i, i+1]
+(its centre at (j + 0.5, i + 0.5)). Orientation: ink lies on the left of the direction of travel, so outer
+boundaries run counter-clockwise as seen on screen and holes clockwise; after flipping y into font space
+(y up) outer contours are counter-clockwise (positive area), the PostScript/CFF convention.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+# edges of a cell: 0 top (tl-tr), 1 right (tr-br), 2 bottom (bl-br), 3 left (tl-bl)
+# case bits: tl 1, tr 2, br 4, bl 8 (bit set = ink). (from, to) pairs keep ink on the left.
+_CASES: dict[int, tuple[tuple[int, int], ...]] = {
+    1: ((3, 0),),
+    2: ((0, 1),),
+    4: ((1, 2),),
+    8: ((2, 3),),
+    14: ((0, 3),),
+    13: ((1, 0),),
+    11: ((2, 1),),
+    7: ((3, 2),),
+    3: ((3, 1),),
+    6: ((0, 2),),
+    12: ((1, 3),),
+    9: ((2, 0),),
+    # saddles: ink joined through the cell (the paper corners cut off); _SPLIT_SADDLES when it is not
+    5: ((1, 0), (3, 2)),
+    10: ((0, 3), (2, 1)),
+}
+_SPLIT_SADDLES = {5: ((3, 0), (1, 2)), 10: ((0, 1), (2, 3))}
+
+
+@dataclass(frozen=True, slots=True)
+class Boundary:
+    """A closed boundary: points (N, 2) in image pixels, in order, not repeating the first at the end."""
+
+    points: np.ndarray
+    hole: bool
+
+    @property
+    def area(self) -> float:
+        """Signed area in font orientation (y up): positive for outer boundaries, negative for holes."""
+        return -polygon_area(self.points)
+
+
+def polygon_area(points: np.ndarray) -> float:
+    """Shoelace area of a closed polygon in the coordinates given."""
+    x, y = points[:, 0], points[:, 1]
+    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
+
+
+def trace_boundaries(field: np.ndarray, min_points: int = 3) -> list[Boundary]:
+    """All closed zero-level boundaries of the field (ink where field > 0), outer ones first by size."""
+    f = np.pad(np.asarray(field, np.float32), 1, constant_values=-1.0)
+    h, w = f.shape
+    inside = f > 0
+    tl, tr, bl, br = inside[:-1, :-1], inside[:-1, 1:], inside[1:, :-1], inside[1:, 1:]
+    case = tl * 1 + tr * 2 + br * 4 + bl * 8
+    saddle_centre = (f[:-1, :-1] + f[:-1, 1:] + f[1:, :-1] + f[1:, 1:]) >= 0
+    n_h = h * w  # horizontal crossings (r, c)-(r, c+1) get id r*w + c; vertical ones n_h + r*w + c
+    src: list[np.ndarray] = []
+    dst: list[np.ndarray] = []
+    for value, pairs in _CASES.items():
+        rr, cc = np.nonzero(case == value)
+        if rr.size == 0:
+            continue
+        if value in (5, 10):
+            joined = saddle_centre[rr, cc]
+            for keep, use in ((joined, pairs), (~joined, _SPLIT_SADDLES[value])):
+                for a, b in use:
+                    src.append(_edge_id(a, rr[keep], cc[keep], w, n_h))
+                    dst.append(_edge_id(b, rr[keep], cc[keep], w, n_h))
+            continue
+        for a, b in pairs:
+            src.append(_edge_id(a, rr, cc, w, n_h))
+            dst.append(_edge_id(b, rr, cc, w, n_h))
+    if not src:
+        return []
+    s = np.concatenate(src)
+    d = np.concatenate(dst)
+    pos = _crossing_positions(f, s, w, n_h)
+    succ = dict(zip(s.tolist(), d.tolist(), strict=True))
+    index = dict(zip(s.tolist(), range(len(s)), strict=True))
+    loops: list[Boundary] = []
+    seen: set[int] = set()
+    for start in s.tolist():
+        if start in seen:
+            continue
+        chain = []
+        e = start
+        while e not in seen:
+            seen.add(e)
+            chain.append(index[e])
+            e = succ[e]
+        if len(chain) < min_points:
+            continue
+        pts = pos[chain]
+        loops.append(Boundary(pts, polygon_area(pts) > 0))
+    loops.sort(key=lambda b: (b.hole, -abs(polygon_area(b.points))))
+    return loops
+
+
+def _edge_id(edge: int, r: np.ndarray, c: np.ndarray, w: int, n_h: int) -> np.ndarray:
+    if edge == 0:
+        return r * w + c
+    if edge == 2:
+        return (r + 1) * w + c
+    if edge == 3:
+        return n_h + r * w + c
+    return n_h + r * w + c + 1
+
+
+def _crossing_positions(f: np.ndarray, ids: np.ndarray, w: int, n_h: int) -> np.ndarray:
+    """Sub-pixel position of each crossing: linear interpolation of the field between the two centres."""
+    vertical = ids >= n_h
+    k = np.where(vertical, ids - n_h, ids)
+    r, c = k // w, k % w
+    r2 = np.where(vertical, r + 1, r)
+    c2 = np.where(vertical, c, c + 1)
+    fa, fb = f[r, c], f[r2, c2]
+    t = fa / (fa - fb)
+    # padded index -> image pixel frame: padded centre (r, c) is image centre (c - 0.5, r - 0.5)
+    x = c - 0.5 + t * (c2 - c)
+    y = r - 0.5 + t * (r2 - r)
+    return np.column_stack([x, y]).astype(float)

@@ -1,0 +1,103 @@
+"""Circle and conic-arc fits: a disc becomes four circular arcs, a span between two known tangents a conic.
+
+A conic arc from P0 to P2 is the rational quadratic with apex A (where the end tangents meet) and weight w:
+Q(t) = ((1-t)^2 P0 + 2 w t (1-t) A + t^2 P2) / ((1-t)^2 + 2 w t (1-t) + t^2). A circular arc of opening
+angle theta has w = cos(theta / 2), so a quarter circle has w = sqrt(1/2).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+SQRT_HALF = 0.5**0.5
+
+
+def fit_circle(points: np.ndarray) -> tuple[np.ndarray, float, float] | None:
+    """Least-squares circle (Kasa's algebraic fit, refined by Gauss-Newton): centre, radius, max deviation."""
+    p = np.asarray(points, float)
+    if len(p) < 8:
+        return None
+    a = np.column_stack([2 * p, np.ones(len(p))])
+    b = (p**2).sum(axis=1)
+    sol, *_ = np.linalg.lstsq(a, b, rcond=None)
+    c = sol[:2]
+    r2 = sol[2] + c @ c
+    if r2 <= 0:
+        return None
+    r = float(np.sqrt(r2))
+    for _ in range(5):  # geometric refinement: minimise sum (|p - c| - r)^2
+        d = p - c
+        dist = np.hypot(*d.T)
+        if np.any(dist < 1e-9):
+            return None
+        u = d / dist[:, None]
+        jac = np.column_stack([-u, -np.ones(len(p))])
+        res = dist - r
+        step, *_ = np.linalg.lstsq(jac, -res, rcond=None)
+        c = c + step[:2]
+        r = r + float(step[2])
+    dev = float(np.abs(np.hypot(*(p - c).T) - r).max())
+    return c, r, dev
+
+
+def circle_nodes(centre: np.ndarray, radius: float) -> list[tuple[np.ndarray, np.ndarray]]:
+    """(node, apex) of four quarter arcs at the circle's extrema, counter-clockwise on screen (y down).
+
+    Ink on the left of travel in the image frame: bottom -> right -> top -> left.
+    """
+    cx, cy = centre
+    r = radius
+    nodes = [np.array([cx, cy + r]), np.array([cx + r, cy]), np.array([cx, cy - r]), np.array([cx - r, cy])]
+    apexes = [
+        np.array([cx + r, cy + r]),
+        np.array([cx + r, cy - r]),
+        np.array([cx - r, cy - r]),
+        np.array([cx - r, cy + r]),
+    ]
+    return list(zip(nodes, apexes, strict=True))
+
+
+def conic_points(p0, apex, p2, w: float, t: np.ndarray) -> np.ndarray:
+    s = 1.0 - t
+    b0, b1, b2 = s * s, 2 * w * s * t, t * t
+    den = b0 + b1 + b2
+    return (np.outer(b0, p0) + np.outer(b1, apex) + np.outer(b2, p2)) / den[:, None]
+
+
+def fit_conic_weight(points, p0, p2, d0, d2) -> tuple[np.ndarray, float, float] | None:
+    """Best conic from p0 (tangent d0) to p2 (arriving along d2): (apex, max deviation, weight), or None
+    when the tangents do not meet in front of both ends."""
+    p0, p2 = np.asarray(p0, float), np.asarray(p2, float)
+    cross = d0[0] * d2[1] - d0[1] * d2[0]
+    if abs(cross) < 1e-3:
+        return None
+    w_ = p2 - p0
+    t0 = (w_[0] * d2[1] - w_[1] * d2[0]) / cross
+    t2 = (w_[0] * d0[1] - w_[1] * d0[0]) / cross
+    if t0 <= 0 or t2 <= 0:
+        return None
+    apex = p0 + t0 * d0
+    pts = np.asarray(points, float)
+    dense = np.linspace(0.0, 1.0, 129)
+    best = None
+    for w in np.geomspace(0.1, 3.0, 25):
+        curve = conic_points(p0, apex, p2, w, dense)
+        dev = _max_deviation(pts, curve)
+        if best is None or dev < best[1]:
+            best = (w, dev)
+    lo, hi = best[0] / 1.15, best[0] * 1.15
+    for _ in range(12):  # golden-section refinement of the weight
+        m1, m2 = lo + 0.382 * (hi - lo), lo + 0.618 * (hi - lo)
+        e1 = _max_deviation(pts, conic_points(p0, apex, p2, m1, dense))
+        e2 = _max_deviation(pts, conic_points(p0, apex, p2, m2, dense))
+        lo, hi = (lo, m2) if e1 < e2 else (m1, hi)
+    w = 0.5 * (lo + hi)
+    return apex, _max_deviation(pts, conic_points(p0, apex, p2, w, dense)), float(w)
+
+
+def _max_deviation(pts: np.ndarray, polyline: np.ndarray) -> float:
+    """Max distance of the points to a dense polyline (distance to its vertices, fine enough at 129)."""
+    if len(pts) == 0:
+        return 0.0
+    d2 = ((pts[:, None, :] - polyline[None, :, :]) ** 2).sum(axis=2)
+    return float(np.sqrt(d2.min(axis=1)).max())

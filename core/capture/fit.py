@@ -1,0 +1,248 @@
+"""Stage 5: fit one closed boundary with lines, cubics and conic arcs between its corners (Sarfraz ch.13).
+
+Nodes come first: the corners (moved to where the straight arms either side meet, since pixels cut the tip
+off), then inside each corner-to-corner run the points where the smoothed boundary has a horizontal or
+vertical tangent (fonts want nodes at extrema, and the handles there are axis-aligned, so G1 holds exactly).
+Each span between nodes becomes a line if the points lie within tolerance of the chord, else a least-squares
+cubic with Newton reparameterisation (bezier_fit), split at its worst point with a shared tangent (G1) until
+every piece is within tolerance. A boundary with no corners that a circle fits becomes four circular arcs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from core.capture.arclength import cumulative_length, points_at
+from core.capture.bezier_fit import fit_cubic
+from core.capture.conic_fit import circle_nodes, fit_circle, fit_conic_weight
+from core.capture.smooth import smooth_boundary
+
+SQRT_HALF = 0.5**0.5
+
+
+@dataclass(slots=True)
+class Piece:
+    """One fitted segment in pixel coordinates: kind, start point, off-curve points, shape parameters."""
+
+    kind: str  # "line", "cubic" or "conic"
+    start: np.ndarray
+    handles: list[np.ndarray]
+    params: dict[str, float]
+    smooth_start: bool  # the node at the start joins its neighbours with a common tangent
+
+
+@dataclass(frozen=True, slots=True)
+class FitSettings:
+    tolerance: float  # max distance of the boundary points to the fitted pieces (px)
+    scale: float  # arm length of the corner detector (px): the size of a feature
+    smooth_passes: int
+    newton_rounds: int
+    conics: bool
+    min_line_length: float
+
+
+def _unit(v: np.ndarray) -> np.ndarray | None:
+    n = float(np.hypot(v[0], v[1]))
+    return v / n if n > 1e-9 else None
+
+
+def _tls_line(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """Total least-squares line (centroid, unit direction) of at least two points."""
+    if len(pts) < 2:
+        return None
+    c = pts.mean(axis=0)
+    _, _, vt = np.linalg.svd(pts - c, full_matrices=False)
+    return c, vt[0]
+
+
+def _intersect(c1, d1, c2, d2) -> np.ndarray | None:
+    cross = d1[0] * d2[1] - d1[1] * d2[0]
+    if abs(cross) < 0.2:  # nearly parallel arms (< ~12 deg apart): no reliable meeting point
+        return None
+    w = c2 - c1
+    t = (w[0] * d2[1] - w[1] * d2[0]) / cross
+    return c1 + t * d1
+
+
+def refine_corner(raw: np.ndarray, s: np.ndarray, total: float, i: int, settings: FitSettings) -> np.ndarray:
+    """Where the straight arms either side of corner i meet (within reach of the detected point)."""
+    p = raw[i]
+    d = s - s[i]
+    ahead = np.mod(d, total)
+    behind = np.mod(-d, total)
+    near = 0.8 if settings.tolerance >= 0.3 else 0.4
+    far = max(2.0 * settings.scale, near + 2.0)
+    a = raw[(ahead > near) & (ahead < far)]
+    b = raw[(behind > near) & (behind < far)]
+    la, lb = _tls_line(a), _tls_line(b)
+    if la is None or lb is None:
+        return p
+    q = _intersect(la[0], la[1], lb[0], lb[1])
+    if q is None or np.hypot(*(q - p)) > max(1.5, 0.6 * settings.scale):
+        return p
+    return q
+
+
+def _tangent_at(pts: np.ndarray, s: np.ndarray, total: float, i: int, h: float) -> np.ndarray:
+    q = points_at(pts, s, total, np.array([s[i] - h, s[i] + h]))
+    t = _unit(q[1] - q[0])
+    return t if t is not None else np.array([1.0, 0.0])
+
+
+def run_extrema(
+    sm: np.ndarray, s: np.ndarray, total: float, run: np.ndarray, h: float
+) -> list[tuple[int, np.ndarray]]:
+    """Points of a run (indices into sm, in order) with a horizontal or vertical tangent, and that tangent.
+
+    Sign changes of the smoothed derivative that come in close pairs are noise and cancel; an odd cluster
+    gives one extremum at its middle.
+    """
+    if len(run) < 5:
+        return []
+    q = points_at(sm, s, total, np.concatenate([s[run] - h, s[run] + h]))
+    der = q[len(run) :] - q[: len(run)]
+    found: list[tuple[float, int, np.ndarray]] = []
+    arc = np.mod(s[run] - s[run[0]], total)
+    length = arc[-1]
+    for axis in (0, 1):
+        v = der[:, axis]
+        sign = np.sign(np.where(np.abs(v) < 0.05 * h, 0.0, v))  # under ~1.5 deg off the axis counts as on it
+        nz = np.flatnonzero(sign)
+        if len(nz) < 2:
+            continue
+        flips = nz[1:][sign[nz[1:]] != sign[nz[:-1]]]
+        prev = nz[:-1][sign[nz[1:]] != sign[nz[:-1]]]
+        pos = 0.5 * (arc[flips] + arc[prev])
+        # clusters of flips closer than 2h
+        k = 0
+        while k < len(pos):
+            j = k
+            while j + 1 < len(pos) and pos[j + 1] - pos[j] < 2 * h:
+                j += 1
+            if (j - k) % 2 == 0:
+                at = 0.5 * (pos[k] + pos[j])
+                if h < at < length - h:
+                    m = int(np.argmin(np.abs(arc - at)))
+                    direction = np.zeros(2)
+                    other = 1 - axis
+                    direction[other] = np.sign(der[m, other]) or 1.0
+                    found.append((at, m, direction))
+            k = j + 1
+    found.sort(key=lambda f: f[0])
+    out: list[tuple[int, np.ndarray]] = []
+    last = -np.inf
+    for at, m, direction in found:
+        if at - last >= h:
+            out.append((int(run[m]), direction))
+            last = at
+    return out
+
+
+def _line_fits(pts: np.ndarray, p0: np.ndarray, p3: np.ndarray, tol: float) -> bool:
+    d = _unit(p3 - p0)
+    if d is None:
+        return True
+    if len(pts) == 0:
+        return True
+    w = pts - p0
+    off = np.abs(w[:, 0] * d[1] - w[:, 1] * d[0])
+    return float(off.max()) <= tol
+
+
+def fit_span(pts, p0, p3, d0, d3, settings: FitSettings, smooth_start: bool, depth: int = 0) -> list[Piece]:
+    """Pieces from p0 to p3 through the points, with end tangents d0/d3 (None = free)."""
+    tol = settings.tolerance
+    aligned = True
+    chord = _unit(p3 - p0)
+    if chord is not None:
+        for d in (d0, d3):
+            if d is not None and float(np.dot(d, chord)) < 0.995:
+                aligned = False
+    if aligned and _line_fits(pts, p0, p3, tol):
+        return [Piece("line", p0, [], {}, smooth_start)]
+    unknowns = (1 if d0 is not None else 2) + (1 if d3 is not None else 2)
+    if len(pts) < unknowns + 1:  # too few points to solve: handles a third of the chord along the tangents
+        if chord is None or (d0 is None and d3 is None):
+            return [Piece("line", p0, [], {}, smooth_start)]
+        third = float(np.hypot(*(p3 - p0))) / 3.0
+        h1 = p0 + third * (d0 if d0 is not None else chord)
+        h2 = p3 - third * (d3 if d3 is not None else chord)
+        return [Piece("cubic", p0, [h1, h2], {}, smooth_start)]
+    fit = fit_cubic(pts, p0, p3, d0, d3, settings.newton_rounds, tol)
+    if fit.error > tol and settings.conics and d0 is not None and d3 is not None:
+        conic = fit_conic_weight(pts, p0, p3, d0, d3)  # an arc may cover what a cubic cannot
+        if conic is not None and conic[1] <= tol:
+            apex, _, w = conic
+            return [Piece("conic", p0, [apex], {"weight": w}, smooth_start)]
+    if fit.error <= tol or depth > 12 or len(pts) < 6:
+        return [Piece("cubic", p0, [fit.control[1], fit.control[2]], {}, smooth_start)]
+    m = min(max(fit.worst, 2), len(pts) - 3)
+    s, total = cumulative_length(pts, closed=False)
+    h = max(1.0, 0.5 * settings.scale)
+    k0 = int(np.searchsorted(s, s[m] - h))
+    k1 = min(int(np.searchsorted(s, s[m] + h)), len(pts) - 1)
+    t = _unit(pts[k1] - pts[k0])
+    if t is None:
+        t = _unit(pts[m + 1] - pts[m - 1])
+    if t is None:
+        return [Piece("cubic", p0, [fit.control[1], fit.control[2]], {}, smooth_start)]
+    left = fit_span(pts[:m], p0, pts[m], d0, t, settings, smooth_start, depth + 1)
+    right = fit_span(pts[m + 1 :], pts[m], p3, t, d3, settings, True, depth + 1)
+    return left + right
+
+
+def fit_boundary(points: np.ndarray, corners: np.ndarray, settings: FitSettings) -> list[Piece]:
+    """Pieces of one closed boundary, given its corner indices (ascending)."""
+    raw = np.asarray(points, float)
+    n = len(raw)
+    s_raw, total_raw = cumulative_length(raw)
+    if len(corners) == 0 and settings.conics:
+        circle = fit_circle(raw)
+        if circle is not None and circle[2] <= 1.5 * settings.tolerance:
+            return [Piece("conic", p, [a], {"weight": SQRT_HALF}, True) for p, a in circle_nodes(*circle[:2])]
+    sm = smooth_boundary(raw, corners, settings.smooth_passes)
+    s, total = cumulative_length(sm)
+    h = max(1.0, settings.scale)
+    # nodes: (index, position, tangent or None)
+    nodes: list[tuple[int, np.ndarray, np.ndarray | None]] = []
+    if len(corners):
+        cpos = [refine_corner(raw, s_raw, total_raw, int(i), settings) for i in corners]
+        for k, i in enumerate(corners):
+            nodes.append((int(i), cpos[k], None))
+            j = int(corners[(k + 1) % len(corners)])
+            run = np.arange(i, j + (n if j <= i else 0) + 1) % n
+            inner = raw[run[1:-1]]
+            cut = 0.8 if settings.tolerance >= 0.3 else 0.3
+            far = (np.hypot(*(inner - cpos[k]).T) > cut) & (
+                np.hypot(*(inner - cpos[(k + 1) % len(corners)]).T) > cut
+            )
+            if _line_fits(inner[far], cpos[k], cpos[(k + 1) % len(corners)], settings.tolerance):
+                continue  # a straight run between two corners: one line, no extrema inside
+            nodes += [(m, sm[m], d) for m, d in run_extrema(sm, s, total, run, h)]
+    else:
+        run = np.arange(n + 1) % n
+        ext = run_extrema(sm, s, total, run, h)
+        if len(ext) < 2:
+            i = int(np.argmin(sm[:, 1]))
+            ext = [(i, _tangent_at(sm, s, total, i, h)), ((i + n // 2) % n, None)]
+            ext[1] = (ext[1][0], _tangent_at(sm, s, total, ext[1][0], h))
+        nodes = [(m, sm[m], d) for m, d in ext]
+    pieces: list[Piece] = []
+    for k, (i, p0, d0) in enumerate(nodes):
+        j, p3, d3 = nodes[(k + 1) % len(nodes)]
+        span = (
+            (np.arange(i + 1, j + (n if j <= i else 0)) % n)
+            if len(nodes) > 1
+            else np.arange(i + 1, i + n) % n
+        )
+        pts = raw[span]
+        if d0 is None and len(pts):  # skip points the pixel grid cut off at a corner
+            keep = np.hypot(*(pts - p0).T) > (0.8 if settings.tolerance >= 0.3 else 0.3)
+            pts = pts[keep]
+        if d3 is None and len(pts):
+            keep = np.hypot(*(pts - p3).T) > (0.8 if settings.tolerance >= 0.3 else 0.3)
+            pts = pts[keep]
+        pieces += fit_span(pts, p0, p3, d0, d3, settings, d0 is not None)
+    return pieces

@@ -1,0 +1,91 @@
+"""The capture pipeline end to end: image -> darkness -> level field -> boundaries -> corners -> fit -> Glyph.
+
+``trace_contours`` stops in the image's pixel frame (x right, y down; what the SVG output wants);
+``trace_image`` places the result in font units (y up) as a ``core.model.Glyph``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from core.capture.binarize import binarize
+from core.capture.boundary import Boundary, trace_boundaries
+from core.capture.fit import FitSettings, Piece, fit_boundary
+from core.capture.load import load_image
+from core.capture.options import DEFAULT_OPTIONS, CaptureOptions
+from core.capture.place import place_contours
+from core.capture.structure import clean_pieces, pieces_to_contour
+from core.capture.twoscale import twoscale
+from core.model import Contour, Glyph
+
+BINARY_TOLERANCE = 0.6  # px: a binary edge is known to +-0.5 px (and a fit is judged on raw points)
+GRADED_TOLERANCE = 0.12  # px: gray levels carry the edge to about a tenth of a pixel
+
+
+def feature_scale(boundaries: list[Boundary]) -> float:
+    """Arm length for corner detection: a third of the mean stroke width (2 area / perimeter), >= 2 px."""
+    area = sum(abs(b.area) for b in boundaries if not b.hole) - sum(abs(b.area) for b in boundaries if b.hole)
+    length = sum(
+        float(np.hypot(*np.diff(np.vstack([b.points, b.points[:1]]), axis=0).T).sum()) for b in boundaries
+    )
+    stroke = 2.0 * area / length if length > 0 else 0.0
+    return float(np.clip(stroke / 3.0, 2.0, 16.0))
+
+
+def settings_for(boundaries: list[Boundary], graded: bool, options: CaptureOptions) -> FitSettings:
+    tol = (
+        options.tolerance
+        if options.tolerance is not None
+        else (GRADED_TOLERANCE if graded else BINARY_TOLERANCE)
+    )
+    return FitSettings(
+        tolerance=tol,
+        scale=feature_scale(boundaries),
+        smooth_passes=2 if graded else 8,
+        newton_rounds=options.max_newton_rounds,
+        conics=options.conics,
+        min_line_length=options.min_line_length,
+    )
+
+
+def detect(points: np.ndarray, settings: FitSettings, options: CaptureOptions) -> np.ndarray:
+    if options.corner_method == "twoscale":
+        idx, _ = twoscale(points, scale=settings.scale, angle=options.corner_angle)
+        return idx
+    from core.capture.corners import detect_corners
+
+    return detect_corners(points, method=options.corner_method).indices
+
+
+def trace_pieces(
+    source, options: CaptureOptions = DEFAULT_OPTIONS
+) -> tuple[list[list[Piece]], tuple[int, int]]:
+    """Fitted pieces of every boundary (pixel frame) and the image size (width, height)."""
+    dark = load_image(source, options.max_pixels)
+    binary = binarize(dark, options)
+    boundaries = trace_boundaries(binary.field)
+    if not boundaries:
+        return [], (dark.shape[1], dark.shape[0])
+    settings = settings_for(boundaries, binary.graded, options)
+    out = []
+    for b in boundaries:
+        corners = detect(b.points, settings, options)
+        pieces = clean_pieces(fit_boundary(b.points, corners, settings))
+        if len(pieces) >= 2 or (pieces and pieces[0].kind != "line"):
+            out.append(pieces)
+    return out, (dark.shape[1], dark.shape[0])
+
+
+def trace_contours(
+    source, options: CaptureOptions = DEFAULT_OPTIONS
+) -> tuple[list[Contour], tuple[int, int]]:
+    """Closed contours in the image's pixel frame (x right, y down) and the image size (width, height)."""
+    pieces, size = trace_pieces(source, options)
+    return [pieces_to_contour(p) for p in pieces], size
+
+
+def trace_image(source, options: CaptureOptions = DEFAULT_OPTIONS, name: str = "glyph") -> Glyph:
+    """A glyph in font units (y up, outer contours counter-clockwise) traced from an image path or array."""
+    contours, size = trace_contours(source, options)
+    placed, width = place_contours(contours, size, options)
+    return Glyph(name=name, width=width, contours=placed)
