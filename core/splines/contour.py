@@ -46,13 +46,14 @@ def build_contour(contour: Contour) -> list:
 class SplineContour:
     """A contour's curves kept up to date while nodes move.
 
-    ``update(changed_node_indices)`` refits after the named nodes moved (positions only; after any other edit
-    make a new SplineContour) and rebuilds only the curves whose control data changed, returning their segment
-    indices. In the C1 scheme a moved node changes the tangents at itself and its two neighbours (and an end
-    estimate two nodes away), so at most the four segments around it change. In the C2 scheme the run is
-    solved again (O(n), banded) and the segments whose control points moved by more than ``tolerance`` times
-    the contour's size are rebuilt (the influence decays by about 0.27 per node, digest §4.1).
-    Curve objects are made when ``curves`` is read.
+    ``update(changed_node_indices)`` refits after the named nodes moved (handles of fixed segments are read
+    afresh too; after a change of kinds, node types or parameters make a new SplineContour) and rebuilds
+    only the curves whose control data changed, returning their segment indices. In the C1 scheme a moved
+    node changes the tangents at itself and its two neighbours (and an end estimate two nodes away), so at
+    most the four segments around it change. In the C2 scheme the run is solved again (O(n), banded) and the
+    segments whose control points moved by more than ``tolerance`` times the contour's size are rebuilt
+    (the influence decays by about 0.27 per node, digest §4.1). Curve objects are made when ``curves`` is
+    read.
     """
 
     def __init__(self, contour: Contour, tolerance: float = 1e-12) -> None:
