@@ -301,3 +301,19 @@ def test_g2_joins_meet_farins_ratio_condition():
         assert ratio(b[2], b[3], c[1]) ** 2 == pytest.approx(
             ratio(b[1], b[2], d) * ratio(d, c[1], c[2]), rel=1e-9
         )
+
+
+@settings(max_examples=40, derandomize=True, deadline=None)
+@given(contour=contours(), pick=st.integers(0, 1000), dx=st.floats(-20, 20), dy=st.floats(-20, 20))
+def test_update_of_any_outline_equals_a_fresh_build(contour, pick, dx, dy):
+    try:
+        live = SplineContour(contour)
+        node = pick % len(contour.nodes)
+        contour.nodes[node].x += dx
+        contour.nodes[node].y += dy
+        fresh = build_contour(contour)
+    except ValueError:
+        return
+    live.update([node])
+    for a, b in zip(live.curves, fresh, strict=True):
+        assert np.allclose(a.points, b.points, rtol=0, atol=1e-9 * 800)
