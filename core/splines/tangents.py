@@ -100,12 +100,15 @@ def conic_end(f1: np.ndarray, f2: np.ndarray, f3: np.ndarray) -> np.ndarray:
     """T5, Sarfraz (5.9)-(5.10): F_3's direction mirrored in the chord F_1F_2, apex U, D = 2(U - F_1).
 
     With c = F_2 - F_1 and cos = (c/|c|).(F_3 - F_1)/|F_3 - F_1| this is D = |c| T / cos, where T is the
-    reflected unit direction. Where cos < 0.1 (F_3 nearly at a right angle) it falls back to three_point.
+    reflected unit direction. Where cos < 0.1 (F_3 nearly at a right angle) or F_3 = F_1 it falls back to
+    three_point.
     """
     c, e = f2 - f1, f3 - f1
     lc, le = _norm(c), _norm(e)
-    if lc == 0.0 or le == 0.0:
-        raise ValueError("a run end needs three distinct points to estimate its tangent")
+    if lc == 0.0:
+        raise ValueError("a run end needs two distinct points to estimate its tangent")
+    if le == 0.0:
+        return three_point(f1, f2, f3)
     ch, eh = c / lc, e / le
     cos = float(ch @ eh)
     if cos < _MIN_CONIC_COS:
