@@ -51,7 +51,8 @@ class SplineContour:
     only the curves whose control data changed, returning their segment indices. In the C1 scheme a moved
     node changes the tangents at itself and its two neighbours (and an end estimate two nodes away), so at
     most the four segments around it change (g2 nodes take C2 rows, so a block of consecutive g2 nodes
-    changes together). In the C2 scheme the run is solved again (O(n), banded) and the
+    changes together, and a chain of arcs by tangent passes a change along).
+    In the C2 scheme the run is solved again (O(n), banded) and the
     segments whose control points moved by more than ``tolerance`` times the contour's size are rebuilt
     (the influence decays by about 0.27 per node, digest §4.1). Curve objects are made when ``curves`` is
     read.
