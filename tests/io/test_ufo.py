@@ -239,3 +239,48 @@ def test_edited_spline_glyph_falls_back_to_its_cubics(tmp_path):
     glyph = read_font(tmp_path / "d.ufo", warnings).glyphs["s"]
     assert "changed by another editor" in warnings[0]
     assert {s.kind for s in glyph.contours[0].segments} == {SegmentKind.CUBIC, SegmentKind.LINE}
+
+
+PLIST = '<?xml version="1.0" encoding="UTF-8"?>\n<plist version="1.0">{}</plist>\n'
+
+UFO2_GLIF = """<?xml version="1.0" encoding="UTF-8"?>
+<glyph name="a" format="1">
+  <advance width="500"/>
+  <unicode hex="0061"/>
+  <outline>
+    <contour><point x="250" y="700" type="move" name="top"/></contour>
+    <contour>
+      <point x="0" y="0" type="line"/><point x="500" y="0" type="line"/><point x="250" y="600" type="line"/>
+    </contour>
+  </outline>
+</glyph>
+"""
+
+
+def test_ufo2_opens_through_ufolib_conversion(tmp_path):
+    """UFO 2: format 1 glyphs whose single named points are anchors, kerning groups named @MMK_."""
+    ufo2 = tmp_path / "old.ufo"
+    (ufo2 / "glyphs").mkdir(parents=True)
+    (ufo2 / "metainfo.plist").write_text(
+        PLIST.format(
+            "<dict><key>creator</key><string>x</string><key>formatVersion</key><integer>2</integer></dict>"
+        )
+    )
+    (ufo2 / "fontinfo.plist").write_text(
+        PLIST.format("<dict><key>familyName</key><string>Old</string></dict>")
+    )
+    (ufo2 / "groups.plist").write_text(
+        PLIST.format("<dict><key>@MMK_L_a</key><array><string>a</string></array></dict>")
+    )
+    (ufo2 / "kerning.plist").write_text(
+        PLIST.format("<dict><key>@MMK_L_a</key><dict><key>a</key><integer>-5</integer></dict></dict>")
+    )
+    (ufo2 / "glyphs" / "contents.plist").write_text(
+        PLIST.format("<dict><key>a</key><string>a.glif</string></dict>")
+    )
+    (ufo2 / "glyphs" / "a.glif").write_text(UFO2_GLIF)
+    font = read_font(ufo2)
+    a = font.glyphs["a"]
+    assert font.info.family_name == "Old" and a.width == 500 and a.unicodes == [0x61]
+    assert [(x.name, x.x, x.y) for x in a.anchors] == [("top", 250, 700)] and len(a.contours) == 1
+    assert font.groups["public.kern1.a"] == ["a"] and font.kerning == {("public.kern1.a", "a"): -5}
