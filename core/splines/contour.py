@@ -9,7 +9,17 @@ from core.model import Contour, SegmentKind
 from core.splines.assembly import Fit, fit, plan, segment_controls
 
 
-def _curve(kind: SegmentKind, points: np.ndarray, weights: np.ndarray | None):
+def _curve(kind: SegmentKind, data, index: int):
+    try:
+        return _make(kind, data)
+    except ValueError as exc:
+        raise ValueError(f"segment {index}: {exc}") from None
+
+
+def _make(kind: SegmentKind, data):
+    if not isinstance(data, tuple):
+        return data  # a curve built by another package (assembly.EXTERNAL_KINDS)
+    points, weights = data
     if kind == SegmentKind.LINE:
         return Line(points[0], points[1])
     if weights is None:
@@ -30,19 +40,20 @@ def build_contour(contour: Contour) -> list:
     """
     p = plan(contour)
     data = fit(contour, p, _positions(contour))
-    return [_curve(s.kind, *segment_controls(p, data, i)) for i, s in enumerate(contour.segments)]
+    return [_curve(s.kind, segment_controls(p, data, i), i) for i, s in enumerate(contour.segments)]
 
 
 class SplineContour:
     """A contour's curves kept up to date while nodes move.
 
-    ``update(changed_node_indices)`` refits after the named nodes moved (positions only; after any other edit
-    make a new SplineContour) and rebuilds only the curves whose control data changed, returning their segment
-    indices. In the C1 scheme a moved node changes the tangents at itself and its two neighbours (and an end
-    estimate two nodes away), so at most the four segments around it change. In the C2 scheme the run is
-    solved again (O(n), banded) and the segments whose control points moved by more than ``tolerance`` times
-    the contour's size are rebuilt (the influence decays by about 0.27 per node, digest §4.1).
-    Curve objects are made when ``curves`` is read.
+    ``update(changed_node_indices)`` refits after the named nodes moved (handles of fixed segments are read
+    afresh too; after a change of kinds, node types or parameters make a new SplineContour) and rebuilds
+    only the curves whose control data changed, returning their segment indices. In the C1 scheme a moved
+    node changes the tangents at itself and its two neighbours (and an end estimate two nodes away), so at
+    most the four segments around it change. In the C2 scheme the run is solved again (O(n), banded) and the
+    segments whose control points moved by more than ``tolerance`` times the contour's size are rebuilt
+    (the influence decays by about 0.27 per node, digest §4.1). Curve objects are made when ``curves`` is
+    read.
     """
 
     def __init__(self, contour: Contour, tolerance: float = 1e-12) -> None:
@@ -59,7 +70,7 @@ class SplineContour:
     def curves(self) -> list:
         for i, c in enumerate(self._curves):
             if c is None:
-                self._curves[i] = _curve(self._kinds[i], *segment_controls(self._plan, self._fit, i))
+                self._curves[i] = _curve(self._kinds[i], segment_controls(self._plan, self._fit, i), i)
         return self._curves
 
     def update(self, changed_node_indices) -> list[int]:
@@ -80,8 +91,10 @@ class SplineContour:
             diff |= (w_new != w_old).any(axis=1)
             changed.extend(rp.segments[diff].tolist())
         for i in self._plan.fixed + self._plan.arcs:
-            (pa, wa), (pb, wb) = old.controls[i], new.controls[i]
-            if not np.array_equal(pa, pb) or not (wa is wb or np.array_equal(wa, wb)):
+            a, b = old.controls[i], new.controls[i]
+            if not isinstance(a, tuple):
+                changed.append(i)  # a curve built elsewhere: always refreshed
+            elif not np.array_equal(a[0], b[0]) or not (a[1] is b[1] or np.array_equal(a[1], b[1])):
                 changed.append(i)
         changed.sort()
         for i in changed:

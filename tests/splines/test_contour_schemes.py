@@ -7,7 +7,19 @@ from core.model import Contour, Node, NodeType, Segment, SegmentKind
 from core.splines import TANGENT_METHODS, SplineContour, build_contour
 
 K = SegmentKind
-KINDS = ["auto", "auto", "auto", "line", "radius", "weight", "cubic", "tangent_arc", "hand_rational"]
+KINDS = [
+    "auto",
+    "auto",
+    "auto",
+    "line",
+    "radius",
+    "weight",
+    "cubic",
+    "tangent_arc",
+    "hand_rational",
+    "centre",
+    "through",
+]
 
 
 def star(rng, n, scale=1.0):
@@ -29,6 +41,14 @@ def make_segment(kind, rng, f0, f1, c2):
     if kind == "weight":
         apex = (f0 + f1) / 2 + rng.uniform(0.1, 0.5) * normal
         return Segment(K.CONIC, [tuple(apex)], {"weight": rng.uniform(0.3, 2)})
+    if kind == "centre":
+        centre = (f0 + f1) / 2 - rng.uniform(0.2, 2) * normal
+        return Segment(K.CONIC, [], {"centre_x": centre[0], "centre_y": centre[1]})
+    if kind == "through":
+        point = (f0 + f1) / 2 + rng.uniform(0.05, 0.4) * normal
+        return Segment(
+            K.CONIC, [], {"weight": rng.uniform(0.3, 2), "through_x": point[0], "through_y": point[1]}
+        )
     if kind == "tangent_arc":
         return Segment(K.CONIC, [], {"tangent_arc": 1.0})
     handles = [tuple(f0 + chord / 3 + 0.2 * normal), tuple(f1 - chord / 3 + 0.2 * normal)]
@@ -71,6 +91,11 @@ def test_every_scheme_interpolates_and_keeps_its_promises(contour, valid):
     valid(contour, curves)
 
 
+def outline(pts, types, segs, continuity, closed=True):
+    nodes = [Node(x, y, t) for (x, y), t in zip(pts, types, strict=True)]
+    return Contour(nodes, segs, closed, {"continuity": continuity})
+
+
 def mixed(continuity):
     """A closed outline with a stem line, a g2 join, an arc by radius, an arc by tangent and a conic."""
     pts = [(0, 0), (300, 0), (450, 120), (400, 300), (200, 350), (50, 200), (-20, 90)]
@@ -85,8 +110,7 @@ def mixed(continuity):
         Segment(K.RATIONAL_CUBIC),
         Segment(K.RATIONAL_CUBIC),
     ]
-    nodes = [Node(x, y, ty) for (x, y), ty in zip(pts, types, strict=True)]
-    return Contour(nodes, segs, True, {"continuity": continuity})
+    return outline(pts, types, segs, continuity)
 
 
 @pytest.mark.parametrize("continuity", ["c1", "c2"])
@@ -104,12 +128,7 @@ def test_g2_next_to_a_line_makes_zero_curvature(valid):
     types = [NodeType.CORNER, NodeType.G2, NodeType.SMOOTH, NodeType.SMOOTH, NodeType.SMOOTH]
     segs = [Segment(K.LINE)] + [Segment(K.RATIONAL_CUBIC) for _ in range(4)]
     for continuity in ("c1", "c2"):
-        contour = Contour(
-            [Node(x, y, ty) for (x, y), ty in zip(pts, types, strict=True)],
-            segs,
-            True,
-            {"continuity": continuity},
-        )
+        contour = outline(pts, types, segs, continuity)
         curves = build_contour(contour)
         valid(contour, curves)
         assert abs(curves[1].curvature(0.0)) < 1e-12
@@ -213,3 +232,88 @@ def test_large_tension_reaches_the_chord():
         d = np.array([400 - 300, 200]) / np.hypot(100, 200)
         offset = (p - [300, 0]) @ np.array([-d[1], d[0]])
         assert np.abs(offset).max() < 1e-5
+
+
+@pytest.mark.parametrize(
+    "types",
+    [
+        "gsssggs",  # g2 blocks, one wrapping round node 0
+        "ggggggg",  # every node g2: the C1 scheme solves the whole cycle
+    ],
+)
+def test_closed_c1_contour_with_g2_blocks(types, valid):
+    rng = np.random.default_rng(11)
+    pts = star(rng, len(types))
+    kind = {"g": NodeType.G2, "s": NodeType.SMOOTH}
+    nodes = [Node(float(x), float(y), kind[t]) for (x, y), t in zip(pts, types, strict=True)]
+    contour = Contour(nodes, [Segment(K.RATIONAL_CUBIC) for _ in nodes], True, {"continuity": "c1"})
+    curves = build_contour(contour)
+    valid(contour, curves)
+
+
+def test_segments_built_elsewhere_clamp_their_neighbours(monkeypatch, valid):
+    """A kind another package builds (A-splines) fixes its end tangents and curvatures like a conic."""
+    from core.geometry import RationalBezier
+    from core.splines import assembly
+
+    def bulge(start, end, segment):
+        mid = (np.asarray(start) + np.asarray(end)) / 2 + np.array([0.0, -60.0])
+        return RationalBezier([start, mid, end], [1.0, 0.8, 1.0])
+
+    monkeypatch.setitem(assembly.EXTERNAL_KINDS, "bulge", bulge)
+    pts = [(0, 0), (300, 0), (380, 150), (150, 300)]
+    types = [NodeType.G2, NodeType.SMOOTH, NodeType.SMOOTH, NodeType.SMOOTH]
+    segs = [Segment("bulge")] + [Segment(K.RATIONAL_CUBIC) for _ in range(3)]
+    for continuity in ("c1", "c2"):
+        contour = outline(pts, types, segs, continuity)
+        curves = build_contour(contour)
+        assert type(curves[0]) is RationalBezier
+        valid(contour, curves)
+
+
+def test_conic_joins_are_c1_in_the_chord_length_parameter():
+    """(5.13)-(5.14) with h: the cubic's derivative over its knot interval equals the conic's over its own."""
+    pts = [(0, 0), (300, 0), (420, 160), (200, 330), (-60, 180)]
+    segs = [Segment(K.RATIONAL_CUBIC) for _ in pts]
+    segs[2] = Segment(K.CONIC, [], {"radius": 260.0})
+    contour = outline(pts, [NodeType.SMOOTH] * 5, segs, "c2")
+    curves = build_contour(contour)
+    chord = [np.hypot(*(c.end - c.start)) for c in curves]
+    assert np.allclose(curves[1].derivative(1.0) / chord[1], curves[2].derivative(0.0) / chord[2], atol=1e-12)
+    assert np.allclose(curves[2].derivative(1.0) / chord[2], curves[3].derivative(0.0) / chord[3], atol=1e-12)
+
+
+def test_g2_joins_meet_farins_ratio_condition():
+    """Farin (12.5): at a G2 join of two cubics, with d where lines b1b2 and c1c2 meet,
+    ratio(b2, b3, c1)^2 = ratio(b1, b2, d) * ratio(d, c1, c2)."""
+    pts = [(0, 0), (300, -40), (460, 120), (330, 320), (80, 260)]
+    contour = outline(pts, [NodeType.G2] * 5, [Segment(K.RATIONAL_CUBIC) for _ in pts], "c1")
+    curves = build_contour(contour)
+    for k in range(5):
+        b, c = curves[k - 1].points, curves[k].points
+        # d = b1 + s (b2 - b1) = c1 + u (c2 - c1)
+        s, u = np.linalg.solve(np.column_stack([b[2] - b[1], c[1] - c[2]]), c[1] - b[1])
+        d = b[1] + s * (b[2] - b[1])
+
+        def ratio(p, q, r):
+            return np.hypot(*(q - p)) / np.hypot(*(r - q))
+
+        assert ratio(b[2], b[3], c[1]) ** 2 == pytest.approx(
+            ratio(b[1], b[2], d) * ratio(d, c[1], c[2]), rel=1e-9
+        )
+
+
+@settings(max_examples=40, derandomize=True, deadline=None)
+@given(contour=contours(), pick=st.integers(0, 1000), dx=st.floats(-20, 20), dy=st.floats(-20, 20))
+def test_update_of_any_outline_equals_a_fresh_build(contour, pick, dx, dy):
+    try:
+        live = SplineContour(contour)
+        node = pick % len(contour.nodes)
+        contour.nodes[node].x += dx
+        contour.nodes[node].y += dy
+        fresh = build_contour(contour)
+    except ValueError:
+        return
+    live.update([node])
+    for a, b in zip(live.curves, fresh, strict=True):
+        assert np.allclose(a.points, b.points, rtol=0, atol=1e-9 * 800)
