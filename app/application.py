@@ -6,8 +6,9 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from PyQt6.QtWidgets import QApplication
+from PyQt6.QtWidgets import QApplication, QMessageBox, QWidget
 
+from app.autosave import load_recovery, pending_recoveries, remove_recovery
 from app.document import FontDocument, new_font
 from app.windows.font_window import FontWindow, load_document
 from core.errors import GlyphsmithError
@@ -34,6 +35,40 @@ def first_window(path: str | Path | None) -> FontWindow:
     return FontWindow(doc)
 
 
+def offer_recovery(parent: QWidget | None) -> list[FontWindow]:
+    """If an earlier session left unsaved work in the recovery folder, offer it back; recovered fonts open
+    as unsaved documents (their recovery files are replaced by the new windows' own)."""
+    notes = pending_recoveries()
+    if not notes:
+        return []
+    answer = QMessageBox.question(
+        parent,
+        "Recover Unsaved Work",
+        f"Glyphsmith did not close properly last time. Recover {len(notes)} font"
+        f"{'s' if len(notes) != 1 else ''} with unsaved changes?",
+        QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.Discard,
+        QMessageBox.StandardButton.Yes,
+    )
+    windows = []
+    for note in notes:
+        if answer == QMessageBox.StandardButton.Yes:
+            try:
+                recovered = load_recovery(note)
+            except (GlyphsmithError, OSError, ValueError, KeyError) as exc:
+                QMessageBox.warning(parent, "Recover Unsaved Work", f"Could not recover {note.stem}: {exc}")
+                continue
+            is_ufo = recovered.source is not None and recovered.source.suffix.lower() == ".ufo"
+            doc = FontDocument(recovered.font, recovered.source if is_ufo else None)
+            doc.imported_from = None if is_ufo else recovered.source
+            doc.undo_stack.resetClean()  # unsaved until the user saves
+            window = FontWindow(doc)
+            window.show()
+            window.autosaver.save_now()
+            windows.append(window)
+        remove_recovery(note)
+    return windows
+
+
 def run(path: str | None = None) -> int:
     app = application()
     try:
@@ -42,4 +77,5 @@ def run(path: str | None = None) -> int:
         print(f"glyphsmith: {exc}", file=sys.stderr)
         return 2
     window.show()
+    offer_recovery(window)
     return app.exec()

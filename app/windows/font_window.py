@@ -9,7 +9,10 @@ from PyQt6.QtCore import Qt, pyqtSignal
 from PyQt6.QtGui import QAction, QCloseEvent, QKeySequence
 from PyQt6.QtWidgets import QApplication, QFileDialog, QInputDialog, QMainWindow, QMessageBox
 
-from app.commands import AddGlyphs, DeleteGlyphs, RenameGlyph
+from app.autosave import Autosaver
+from app.commands import AddGlyphs, DeleteGlyphs, EditFontInfo, RenameGlyph
+from app.dialogs.export import ExportDialog
+from app.dialogs.font_info import FontInfoDialog
 from app.document import FontDocument, new_font
 from app.outline import OutlineCache
 from app.recent import add_recent_file, clear_recent_files, recent_files
@@ -17,22 +20,27 @@ from app.shortcuts import set_shortcut
 from app.windows.glyph_grid import GlyphGrid
 from app.windows.glyph_window import GlyphWindow
 from core.errors import GlyphsmithError
-from core.io.ufo import read_font, write_font
+from core.io import open_font
+from core.io.ufo import write_font
 from core.model import Glyph
 
-FONT_FILTER = "UFO (*.ufo)"
+FONT_FILTER = "Fonts (*.ufo *.otf *.ttf);;UFO (*.ufo);;OpenType (*.otf *.ttf)"
+BINARY_FILTER = "OpenType (*.otf *.ttf)"
 
 # Open font windows; a window leaves this set when it closes.
 WINDOWS: set[FontWindow] = set()
 
 
 def load_document(path: Path) -> FontDocument:
-    """Open a UFO as a document; what the reader noticed (outlines changed by another editor) is kept
-    in ``doc.warnings`` for the window to show."""
-    if path.suffix.lower() != ".ufo":
-        raise GlyphsmithError(f"{path}: not a UFO")
+    """Open a font as a document. A UFO is saved back in place; an OTF/TTF is imported, so saving it asks
+    for a UFO path. What the reader noticed (outlines changed by another editor, data it could not keep)
+    is kept in ``doc.warnings`` for the window to show."""
     warnings: list[str] = []
-    doc = FontDocument(read_font(path, warnings), path)
+    font = open_font(path, warnings)
+    is_ufo = path.suffix.lower() == ".ufo"
+    doc = FontDocument(font, path if is_ufo else None)
+    if not is_ufo:
+        doc.imported_from = path
     doc.warnings = warnings
     return doc
 
@@ -53,12 +61,14 @@ class FontWindow(QMainWindow):
         self.resize(760, 560)
         self.setAttribute(Qt.WidgetAttribute.WA_DeleteOnClose)
         WINDOWS.add(self)
+        self.autosaver = Autosaver(doc)
         self._build_actions()
         doc.setParent(self)
         doc.undo_stack.cleanChanged.connect(self._clean_changed)
         doc.pathChanged.connect(self._update_title)
         doc.glyphListChanged.connect(self._close_removed_glyph_windows)
         self._update_title()
+        self.setWindowModified(doc.modified)
         for warning in doc.warnings:
             self.statusBar().showMessage(warning)
 
@@ -76,9 +86,11 @@ class FontWindow(QMainWindow):
         self._action(file, "&Open…", self.open_dialog, QKeySequence.StandardKey.Open)
         self.recent_menu = file.addMenu("Open &Recent")
         self.recent_menu.aboutToShow.connect(self._fill_recent_menu)
+        self._action(file, "&Import OpenType…", self.import_dialog, "Ctrl+Shift+I")
         file.addSeparator()
         self._action(file, "&Save", self.save, QKeySequence.StandardKey.Save)
         self._action(file, "Save &As…", self.save_as, QKeySequence.StandardKey.SaveAs)
+        self._action(file, "&Export…", self.export_dialog, "Ctrl+E")
         file.addSeparator()
         self._action(file, "&Close", self.close, QKeySequence.StandardKey.Close)
         self._action(file, "&Quit", QApplication.closeAllWindows, "Ctrl+Q")
@@ -90,6 +102,7 @@ class FontWindow(QMainWindow):
         self.redo_action.setShortcuts(QKeySequence.StandardKey.Redo)
         edit.addActions([self.undo_action, self.redo_action])
         glyph = self.menuBar().addMenu("&Glyph")
+        self._action(edit, "&Font Info…", self.font_info_dialog, "Ctrl+Alt+I")
         self._action(glyph, "&Add Glyphs…", self.add_glyphs_dialog, "Ctrl+Shift+N")
         self._action(glyph, "&Rename Glyph…", self.rename_glyph_dialog, "F2")
         self._action(glyph, "&Delete Glyphs", self.delete_selected_glyphs, QKeySequence.StandardKey.Delete)
@@ -113,14 +126,18 @@ class FontWindow(QMainWindow):
         except GlyphsmithError as exc:
             QMessageBox.critical(self, "Open Font", str(exc))
             return None
-        if doc.path is not None:
-            add_recent_file(doc.path)
+        add_recent_file(doc.path or doc.imported_from)
         window = FontWindow(doc)
         window.show()
         return window
 
     def open_dialog(self) -> None:
         name, _ = QFileDialog.getOpenFileName(self, "Open Font", "", FONT_FILTER)
+        if name:
+            self.open_path(Path(name))
+
+    def import_dialog(self) -> None:
+        name, _ = QFileDialog.getOpenFileName(self, "Import OpenType Font", "", BINARY_FILTER)
         if name:
             self.open_path(Path(name))
 
@@ -155,6 +172,16 @@ class FontWindow(QMainWindow):
         self.doc.saved_as(path)
         add_recent_file(path)
         return True
+
+    def export_dialog(self) -> None:
+        ExportDialog(self.doc, self).exec()
+
+    def font_info_dialog(self) -> None:
+        dialog = FontInfoDialog(self.doc.font.info, self)
+        if dialog.exec() == FontInfoDialog.DialogCode.Accepted:
+            info = dialog.info()
+            if info != self.doc.font.info:
+                self.doc.undo_stack.push(EditFontInfo(self.doc, info))
 
     # -- glyphs --------------------------------------------------------------------------------------
     def open_glyph(self, name: str) -> GlyphWindow:
@@ -213,6 +240,7 @@ class FontWindow(QMainWindow):
         if self.maybe_save():
             for window in list(self.glyph_windows.values()):
                 window.close()
+            self.autosaver.discard()
             WINDOWS.discard(self)
             event.accept()
         else:

@@ -19,9 +19,10 @@ NONE = Qt.KeyboardModifier.NoModifier
 
 
 @pytest.fixture(autouse=True)
-def isolated_settings(tmp_path_factory, qapp):
+def isolated_settings(tmp_path_factory, qapp, monkeypatch):
     """QSettings (recent files, preferences) and recovery files live in a fresh folder per test."""
     folder = tmp_path_factory.mktemp("settings")
+    monkeypatch.setenv("XDG_DATA_HOME", str(folder / "data"))
     for fmt in (QSettings.Format.NativeFormat, QSettings.Format.IniFormat):
         QSettings.setPath(fmt, QSettings.Scope.UserScope, str(folder))
     application()
@@ -113,6 +114,11 @@ class UI:
 
     def redo(self, window) -> None:
         self.qtbot.keyClick(window.canvas, Qt.Key.Key_Z, CTRL | SHIFT)
+
+
+@pytest.fixture
+def every_kind() -> Font:
+    return every_kind_font()
 
 
 @pytest.fixture

@@ -1,0 +1,1 @@
+"""Dialogs: font info, export, batch image import."""
