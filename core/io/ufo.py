@@ -122,6 +122,9 @@ def _font_from_ufo(source: ufoLib2.Font, messages: list[str]) -> Font:
     order = lib.pop(GLYPH_ORDER_KEY, None)
     layer = source.layers.defaultLayer
     glyphs = {g.name: _glyph_from_ufo(g, messages) for g in layer}
+    others = [other.name for other in source.layers if other is not layer]
+    if others:
+        messages.append(f"layers other than the default are not kept: {', '.join(others)}")
     return Font(
         info=_info_from_ufo(source.info),
         glyphs=glyphs,

@@ -284,3 +284,20 @@ def test_ufo2_opens_through_ufolib_conversion(tmp_path):
     assert font.info.family_name == "Old" and a.width == 500 and a.unicodes == [0x61]
     assert [(x.name, x.x, x.y) for x in a.anchors] == [("top", 250, 700)] and len(a.contours) == 1
     assert font.groups["public.kern1.a"] == ["a"] and font.kerning == {("public.kern1.a", "a"): -5}
+
+
+def test_other_layers_are_reported_as_not_kept(rich_ufo):
+    source = ufoLib2.Font.open(rich_ufo)
+    source.newLayer("public.background").newGlyph("a")
+    source.save(overwrite=True)
+    warnings: list[str] = []
+    read_font(rich_ufo, warnings)
+    assert warnings == [f"{rich_ufo}: layers other than the default are not kept: public.background"]
+
+
+def test_background_image_opacity_is_kept(rich_ufo, tmp_path):
+    font = read_font(rich_ufo)
+    font.glyphs["a"].image.opacity = 0.4
+    write_font(font, tmp_path / "o.ufo")
+    again = read_font(tmp_path / "o.ufo")
+    assert again.glyphs["a"].image.opacity == 0.4 and again.glyphs["a"].lib == font.glyphs["a"].lib
