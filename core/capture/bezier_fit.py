@@ -119,12 +119,14 @@ def fit_cubic(points, p0, p3, d0=None, d3=None, rounds: int = 4, tolerance: floa
     best = None
     for _ in range(rounds + 1):
         ctrl = _solve(pts, t, p0, p3, d0, d3)
-        err = distances_to_curve(ctrl, pts, t) if len(pts) else np.zeros(0)
-        worst = int(np.argmax(err)) if len(err) else 0
-        fit = CubicFit(ctrl, float(err.max()) if len(err) else 0.0, worst, t)
+        # the distance at the point's own parameter bounds the true distance from above: cheap and enough
+        # to accept; the true distance is measured once, for the best fit, when that bound is too high
+        err = np.hypot(*(evaluate(ctrl, t) - pts).T) if len(pts) else np.zeros(1)
+        fit = CubicFit(ctrl, float(err.max()), int(np.argmax(err)), t)
         if best is None or fit.error < best.error:
             best = fit
         if best.error <= tolerance:
-            break
+            return best
         t = _newton(ctrl, pts, t)
-    return best
+    err = distances_to_curve(best.control, pts, best.t)
+    return CubicFit(best.control, float(err.max()), int(np.argmax(err)), best.t)

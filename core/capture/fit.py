@@ -140,19 +140,44 @@ def run_extrema(
     return out
 
 
+def extremum_position(raw: np.ndarray, s: np.ndarray, total: float, i: int, tangent: np.ndarray, w: float):
+    """Where the boundary near point i peaks along the normal of an axis-aligned tangent: the vertex of a
+    least-squares parabola through the raw points within arc length w (a binary staircase's flat top says
+    little on its own; the parabola pools the points around it)."""
+    d = np.abs(s - s[i])
+    d = np.minimum(d, total - d)
+    pts = raw[d <= w]
+    along, across = (0, 1) if abs(tangent[0]) > 0.5 else (1, 0)
+    u = pts[:, along] - raw[i, along]
+    v = pts[:, across]
+    if len(pts) < 5 or np.ptp(u) < 1.0:
+        return raw[i].copy()
+    c2, c1, c0 = np.polyfit(u, v, 2)
+    uv = -c1 / (2 * c2) if abs(c2) > 1e-9 else 0.0
+    if abs(uv) > 0.5 * w:
+        uv = 0.0
+    out = np.empty(2)
+    out[along] = raw[i, along] + uv
+    out[across] = c0 + c1 * uv + c2 * uv * uv
+    return out
+
+
 def _line_fits(pts: np.ndarray, p0: np.ndarray, p3: np.ndarray, tol: float) -> bool:
-    d = _unit(p3 - p0)
-    if d is None:
-        return True
     if len(pts) == 0:
         return True
+    d = _unit(p3 - p0)
+    if d is None:  # a closed loop from a node back to itself is never a line
+        return False
     w = pts - p0
     off = np.abs(w[:, 0] * d[1] - w[:, 1] * d[0])
     return float(off.max()) <= tol
 
 
-def fit_span(pts, p0, p3, d0, d3, settings: FitSettings, smooth_start: bool, depth: int = 0) -> list[Piece]:
-    """Pieces from p0 to p3 through the points, with end tangents d0/d3 (None = free)."""
+def fit_span(
+    pts, p0, p3, d0, d3, settings: FitSettings, smooth_start: bool, depth: int = 0, smoothed=None
+) -> list[Piece]:
+    """Pieces from p0 to p3 through the points, with end tangents d0/d3 (None = free); ``smoothed`` are
+    the same points after smoothing (for break points and their tangents)."""
     tol = settings.tolerance
     aligned = True
     chord = _unit(p3 - p0)
@@ -179,29 +204,81 @@ def fit_span(pts, p0, p3, d0, d3, settings: FitSettings, smooth_start: bool, dep
     if fit.error <= tol or depth > 12 or len(pts) < 6:
         return [Piece("cubic", p0, [fit.control[1], fit.control[2]], {}, smooth_start)]
     m = min(max(fit.worst, 2), len(pts) - 3)
-    s, total = cumulative_length(pts, closed=False)
+    # the break point and its tangent come from the smoothed boundary: raw pixel steps quantise directions
+    sm = smoothed if smoothed is not None else pts
+    s, _ = cumulative_length(sm, closed=False)
     h = max(1.0, 0.5 * settings.scale)
     k0 = int(np.searchsorted(s, s[m] - h))
-    k1 = min(int(np.searchsorted(s, s[m] + h)), len(pts) - 1)
-    t = _unit(pts[k1] - pts[k0])
-    if t is None:
-        t = _unit(pts[m + 1] - pts[m - 1])
+    k1 = min(int(np.searchsorted(s, s[m] + h)), len(sm) - 1)
+    t = _unit(sm[k1] - sm[k0])
     if t is None:
         return [Piece("cubic", p0, [fit.control[1], fit.control[2]], {}, smooth_start)]
-    left = fit_span(pts[:m], p0, pts[m], d0, t, settings, smooth_start, depth + 1)
-    right = fit_span(pts[m + 1 :], pts[m], p3, t, d3, settings, True, depth + 1)
+    q = sm[m]
+    left = fit_span(pts[:m], p0, q, d0, t, settings, smooth_start, depth + 1, sm[:m])
+    right = fit_span(pts[m + 1 :], q, p3, t, d3, settings, True, depth + 1, sm[m + 1 :])
     return left + right
 
 
-def fit_boundary(points: np.ndarray, corners: np.ndarray, settings: FitSettings) -> list[Piece]:
-    """Pieces of one closed boundary, given its corner indices (ascending)."""
+def _end_tangents(piece: Piece, end: np.ndarray) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """Directions of travel at the start and the end of a piece."""
+    ctrl = [piece.start, *piece.handles, end]
+    out = None
+    for a in ctrl[1:]:
+        out = _unit(a - piece.start)
+        if out is not None:
+            break
+    back = None
+    for a in reversed(ctrl[:-1]):
+        back = _unit(end - a)
+        if back is not None:
+            break
+    return out, back
+
+
+def corner_turns(pieces: list[Piece]) -> list[float]:
+    """Turn in degrees at the start node of every piece, from the fitted tangents either side."""
+    turns = []
+    for k, p in enumerate(pieces):
+        prev = pieces[k - 1]
+        _, t_in = _end_tangents(prev, p.start)
+        t_out, _ = _end_tangents(p, pieces[(k + 1) % len(pieces)].start)
+        if t_in is None or t_out is None:
+            turns.append(0.0)
+            continue
+        turns.append(float(np.degrees(np.arccos(np.clip(np.dot(t_in, t_out), -1.0, 1.0)))))
+    return turns
+
+
+def fit_boundary(
+    points: np.ndarray, corners: np.ndarray, settings: FitSettings, min_turn: float = 0.0
+) -> list[Piece]:
+    """Pieces of one closed boundary, given its corner indices (ascending).
+
+    A detected corner where the fitted pieces either side turn by less than ``min_turn`` degrees was noise
+    (a pixel step read as a corner): it is dropped and the boundary fitted again without it.
+    """
+    pieces, starts = _fit_boundary(points, corners, settings)
+    if min_turn > 0 and len(corners):
+        turns = corner_turns(pieces)
+        weak = {starts[k] for k, p in enumerate(pieces) if not p.smooth_start and turns[k] < min_turn}
+        if weak:
+            keep = np.array([c for c in corners if int(c) not in weak], int)
+            pieces, _ = _fit_boundary(points, keep, settings)
+    return pieces
+
+
+def _fit_boundary(
+    points: np.ndarray, corners: np.ndarray, settings: FitSettings
+) -> tuple[list[Piece], list[int]]:
+    """Pieces and the boundary index each piece starts at."""
     raw = np.asarray(points, float)
     n = len(raw)
     s_raw, total_raw = cumulative_length(raw)
     if len(corners) == 0 and settings.conics:
         circle = fit_circle(raw)
         if circle is not None and circle[2] <= 1.5 * settings.tolerance:
-            return [Piece("conic", p, [a], {"weight": SQRT_HALF}, True) for p, a in circle_nodes(*circle[:2])]
+            arcs = [Piece("conic", p, [a], {"weight": SQRT_HALF}, True) for p, a in circle_nodes(*circle[:2])]
+            return arcs, [0] * 4
     sm = smooth_boundary(raw, corners, settings.smooth_passes)
     s, total = cumulative_length(sm)
     h = max(1.0, settings.scale)
@@ -220,7 +297,10 @@ def fit_boundary(points: np.ndarray, corners: np.ndarray, settings: FitSettings)
             )
             if _line_fits(inner[far], cpos[k], cpos[(k + 1) % len(corners)], settings.tolerance):
                 continue  # a straight run between two corners: one line, no extrema inside
-            nodes += [(m, sm[m], d) for m, d in run_extrema(sm, s, total, run, h)]
+            nodes += [
+                (m, extremum_position(raw, s_raw, total_raw, m, d, 2 * h), d)
+                for m, d in run_extrema(sm, s, total, run, h)
+            ]
     else:
         run = np.arange(n + 1) % n
         ext = run_extrema(sm, s, total, run, h)
@@ -228,8 +308,9 @@ def fit_boundary(points: np.ndarray, corners: np.ndarray, settings: FitSettings)
             i = int(np.argmin(sm[:, 1]))
             ext = [(i, _tangent_at(sm, s, total, i, h)), ((i + n // 2) % n, None)]
             ext[1] = (ext[1][0], _tangent_at(sm, s, total, ext[1][0], h))
-        nodes = [(m, sm[m], d) for m, d in ext]
+        nodes = [(m, extremum_position(raw, s_raw, total_raw, m, d, 2 * h), d) for m, d in ext]
     pieces: list[Piece] = []
+    starts: list[int] = []
     for k, (i, p0, d0) in enumerate(nodes):
         j, p3, d3 = nodes[(k + 1) % len(nodes)]
         span = (
@@ -237,12 +318,14 @@ def fit_boundary(points: np.ndarray, corners: np.ndarray, settings: FitSettings)
             if len(nodes) > 1
             else np.arange(i + 1, i + n) % n
         )
-        pts = raw[span]
-        if d0 is None and len(pts):  # skip points the pixel grid cut off at a corner
-            keep = np.hypot(*(pts - p0).T) > (0.8 if settings.tolerance >= 0.3 else 0.3)
-            pts = pts[keep]
+        pts, spts = raw[span], sm[span]
+        keep = np.ones(len(pts), bool)
+        cut = 0.8 if settings.tolerance >= 0.3 else 0.3  # skip points the pixel grid cut off at a corner
+        if d0 is None and len(pts):
+            keep &= np.hypot(*(pts - p0).T) > cut
         if d3 is None and len(pts):
-            keep = np.hypot(*(pts - p3).T) > (0.8 if settings.tolerance >= 0.3 else 0.3)
-            pts = pts[keep]
-        pieces += fit_span(pts, p0, p3, d0, d3, settings, d0 is not None)
-    return pieces
+            keep &= np.hypot(*(pts - p3).T) > cut
+        new = fit_span(pts[keep], p0, p3, d0, d3, settings, d0 is not None, 0, spts[keep])
+        pieces += new
+        starts += [i] * len(new)
+    return pieces, starts

@@ -70,7 +70,7 @@ def trace_pieces(
     out = []
     for b in boundaries:
         corners = detect(b.points, settings, options)
-        pieces = clean_pieces(fit_boundary(b.points, corners, settings))
+        pieces = clean_pieces(fit_boundary(b.points, corners, settings, 0.8 * options.corner_angle))
         if len(pieces) >= 2 or (pieces and pieces[0].kind != "line"):
             out.append(pieces)
     return out, (dark.shape[1], dark.shape[0])
