@@ -26,6 +26,7 @@ from app.outline import glyph_path
 from core.model import Glyph, NodeType, SegmentKind
 
 HIT_PIXELS = 6.0
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".gif", ".tif", ".tiff", ".webp")
 ZOOM_RANGE = (0.02, 64.0)
 COMB_SAMPLES = 24
 COMB_PIXELS = 60.0  # length of the longest comb tooth on screen
@@ -46,6 +47,7 @@ class GlyphCanvas(QWidget):
     viewChanged = pyqtSignal()  # zoom or pan
     readoutChanged = pyqtSignal(str)  # a live value while dragging (e.g. "v = 3.40")
     geometryChanged = pyqtSignal()  # the glyph changed live, during a drag
+    imageDropped = pyqtSignal(str)  # an image file was dropped on the canvas
 
     def __init__(self, doc: FontDocument, glyph: Glyph, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -71,6 +73,7 @@ class GlyphCanvas(QWidget):
         self.setMouseTracking(True)
         self.setMinimumSize(320, 240)
         self.setAttribute(Qt.WidgetAttribute.WA_OpaquePaintEvent)
+        self.setAcceptDrops(True)
         doc.glyphChanged.connect(self._glyph_changed)
         doc.infoChanged.connect(self.update)
 
@@ -311,6 +314,21 @@ class GlyphCanvas(QWidget):
 
         with self.edit("Nudge"):
             PointMover(self.glyph, self.selection).move_by(dx, dy)
+
+    def _dropped_image(self, event) -> str | None:
+        urls = event.mimeData().urls() if event.mimeData().hasUrls() else []
+        local = [u.toLocalFile() for u in urls if u.isLocalFile()]
+        return local[0] if local and local[0].lower().endswith(IMAGE_SUFFIXES) else None
+
+    def dragEnterEvent(self, event) -> None:
+        if self._dropped_image(event):
+            event.acceptProposedAction()
+
+    def dropEvent(self, event) -> None:
+        path = self._dropped_image(event)
+        if path:
+            event.acceptProposedAction()
+            self.imageDropped.emit(path)
 
     def showEvent(self, event) -> None:
         if not self._fitted:

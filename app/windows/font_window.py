@@ -10,7 +10,9 @@ from PyQt6.QtGui import QAction, QCloseEvent, QKeySequence
 from PyQt6.QtWidgets import QApplication, QFileDialog, QInputDialog, QMainWindow, QMessageBox
 
 from app.autosave import Autosaver
+from app.background import IMAGE_FILTER
 from app.commands import AddGlyphs, DeleteGlyphs, EditFontInfo, RenameGlyph
+from app.dialogs.batch_import import import_images
 from app.dialogs.export import ExportDialog
 from app.dialogs.font_info import FontInfoDialog
 from app.document import FontDocument, new_font
@@ -87,6 +89,7 @@ class FontWindow(QMainWindow):
         self.recent_menu = file.addMenu("Open &Recent")
         self.recent_menu.aboutToShow.connect(self._fill_recent_menu)
         self._action(file, "&Import OpenType…", self.import_dialog, "Ctrl+Shift+I")
+        self._action(file, "Import &Images…", self.import_images_dialog, "Ctrl+Alt+Shift+I")
         file.addSeparator()
         self._action(file, "&Save", self.save, QKeySequence.StandardKey.Save)
         self._action(file, "Save &As…", self.save_as, QKeySequence.StandardKey.SaveAs)
@@ -140,6 +143,15 @@ class FontWindow(QMainWindow):
         name, _ = QFileDialog.getOpenFileName(self, "Import OpenType Font", "", BINARY_FILTER)
         if name:
             self.open_path(Path(name))
+
+    def import_images_dialog(self) -> None:
+        names, _ = QFileDialog.getOpenFileNames(self, "Import Images", "", IMAGE_FILTER)
+        if names:
+            imported, failures = import_images(self, self.doc, [Path(n) for n in names])
+            message = f"Imported {len(imported)} of {len(names)} images."
+            if failures:
+                QMessageBox.warning(self, "Import Images", message + "\n" + "\n".join(failures))
+            self.statusBar().showMessage(message)
 
     def _fill_recent_menu(self) -> None:
         self.recent_menu.clear()

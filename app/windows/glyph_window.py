@@ -12,7 +12,9 @@ from app import glyph_actions as actions
 from app.canvas.canvas import GlyphCanvas
 from app.document import FontDocument
 from app.panels.inspector import Inspector
+from app.panels.trace_panel import TracePanel
 from app.shortcuts import set_shortcut
+from app.tools.image import ImageTool
 from app.tools.pen import PenTool
 from app.tools.select import SelectTool
 from core.model import Glyph, NodeType, SegmentKind
@@ -34,9 +36,14 @@ class GlyphWindow(QMainWindow):
         self.glyph = glyph
         self.canvas = GlyphCanvas(doc, glyph, self)
         self.setCentralWidget(self.canvas)
-        self.tools = {cls.name: cls(self.canvas) for cls in (SelectTool, PenTool)}
+        self.tools = {cls.name: cls(self.canvas) for cls in (SelectTool, PenTool, ImageTool)}
         self.inspector = Inspector(self.canvas, self)
         self.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, self.inspector)
+        self.trace_panel = TracePanel(self.canvas, self)
+        self.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, self.trace_panel)
+        self.tabifyDockWidget(self.inspector, self.trace_panel)
+        self.inspector.raise_()
+        self.canvas.imageDropped.connect(self.trace_panel.place)
         self.canvas.setContextMenuPolicy(Qt.ContextMenuPolicy.CustomContextMenu)
         self.canvas.customContextMenuRequested.connect(self.show_context_menu)
         self.canvas.readoutChanged.connect(self._show_readout)

@@ -127,7 +127,19 @@ def ui(qtbot) -> UI:
 
 
 @pytest.fixture
-def glyph_window(qtbot):
-    window = open_glyph_window(qtbot)
-    yield window
-    window.close()
+def glyph_window_factory(qtbot):
+    """Opens glyph windows (glyph name, optional font) and closes them after the test."""
+    opened = []
+
+    def make(name: str = "A", font: Font | None = None) -> GlyphWindow:
+        opened.append(open_glyph_window(qtbot, name, font))
+        return opened[-1]
+
+    yield make
+    for window in opened:
+        window.close()
+
+
+@pytest.fixture
+def glyph_window(glyph_window_factory):
+    return glyph_window_factory()
