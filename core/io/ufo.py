@@ -182,7 +182,7 @@ def _glyph_from_ufo(source: ufo.Glyph, messages: list[str]) -> Glyph:
         width=source.width,
         contours=contours,
         components=pen.components,
-        anchors=[Anchor(a.name or "", a.x, a.y) for a in source.anchors],
+        anchors=[Anchor(a.name or "", a.x, a.y, a.color) for a in source.anchors],
         guidelines=[_guideline_from_ufo(g) for g in source.guidelines],
         image=image,
         note=source.note,
@@ -194,7 +194,7 @@ def _glyph_from_ufo(source: ufo.Glyph, messages: list[str]) -> Glyph:
 def _guideline_from_ufo(g: ufo.Guideline) -> Guideline:
     """UFO guidelines with only x are vertical, with only y horizontal; the model always has all three."""
     angle = g.angle if g.angle is not None else (90.0 if g.y is None else 0.0)
-    return Guideline(g.x or 0.0, g.y or 0.0, angle, g.name)
+    return Guideline(g.x or 0.0, g.y or 0.0, angle, g.name, g.color)
 
 
 def _stored_contours(
@@ -294,9 +294,9 @@ def _glyph_to_ufo(glyph: Glyph, target: ufo.Glyph) -> None:
     target.height = glyph.height
     draw_points(glyph, target.getPointPen())
     for a in glyph.anchors:
-        target.appendAnchor(ufo.Anchor(a.x, a.y, a.name or None))
+        target.appendAnchor(ufo.Anchor(a.x, a.y, a.name or None, a.color))
     for g in glyph.guidelines:
-        target.appendGuideline(ufo.Guideline(x=g.x, y=g.y, angle=g.angle, name=g.name))
+        target.appendGuideline(ufo.Guideline(x=g.x, y=g.y, angle=g.angle, name=g.name, color=g.color))
     if glyph.image is not None:
         target.image = ufo.Image(glyph.image.file_name, Transform(*glyph.image.transform), glyph.image.color)
     target.note = glyph.note

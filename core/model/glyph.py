@@ -25,9 +25,10 @@ class Anchor:
     name: str
     x: float
     y: float
+    color: str | None = None  # UFO colour string "r,g,b,a", or None
 
     def copy(self) -> Anchor:
-        return Anchor(self.name, self.x, self.y)
+        return Anchor(self.name, self.x, self.y, self.color)
 
 
 @dataclass(slots=True)
@@ -36,9 +37,10 @@ class Guideline:
     y: float = 0.0
     angle: float = 0.0
     name: str | None = None
+    color: str | None = None  # UFO colour string "r,g,b,a", or None
 
     def copy(self) -> Guideline:
-        return Guideline(self.x, self.y, self.angle, self.name)
+        return Guideline(self.x, self.y, self.angle, self.name, self.color)
 
 
 @dataclass(slots=True)

@@ -99,20 +99,19 @@ def contour_points(contour: Contour) -> list[PenPoint]:
 
 
 def spline_cubics(contour: Contour) -> dict[int, list[Any]]:
-    """Cubic pieces (arrays of 4 points) for each conic and rational cubic segment of the contour.
+    """Cubic pieces (arrays of 4 points) for each SPLINE_KINDS segment of the contour, by segment index.
 
     This is the one place where segment kinds without a pen equivalent become drawable: the spline engine
-    (core.splines) builds the contour's curves and each curve approximates itself by cubics within
-    CUBIC_MAX_ERROR (core.geometry's ``to_cubics``).
+    (core.splines) builds the contour's curves and core.geometry approximates them by cubics within
+    CUBIC_MAX_ERROR, all of the contour's curves in one batch.
     """
+    from core.geometry import curves_to_cubics
     from core.splines import build_contour
 
     curves = build_contour(contour)
-    return {
-        i: curves[i].to_cubics(CUBIC_MAX_ERROR)[0]
-        for i, seg in enumerate(contour.segments)
-        if seg.kind in SPLINE_KINDS
-    }
+    indices = [i for i, seg in enumerate(contour.segments) if seg.kind in SPLINE_KINDS]
+    converted = curves_to_cubics([curves[i] for i in indices], CUBIC_MAX_ERROR)
+    return {i: pieces for i, (pieces, _error) in zip(indices, converted, strict=True)}
 
 
 def _pt(p: Sequence[float]) -> Point:

@@ -61,8 +61,8 @@ def rich_ufo(tmp_path):
     pen.addPoint((100.5, 800.25), "move")
     pen.addPoint((200, 900), "line")
     pen.endPath()
-    a.appendAnchor({"name": "top", "x": 550, "y": 1400})
-    a.appendGuideline({"y": 250, "name": "bar"})
+    a.appendAnchor({"name": "top", "x": 550, "y": 1400, "color": "0,0,1,1"})
+    a.appendGuideline({"y": 250, "name": "bar", "color": "1,0,0,1"})
     a.image = ufo.Image("sketch.png", Transform(2, 0, 0, 2, 10, 20), "1,0,0,0.5")
     a.note = "needs work"
     a.lib["com.example.flag"] = True

@@ -43,8 +43,14 @@ def test_everything_in_the_ufo_reaches_the_model(rich_ufo):
     assert [s.kind for s in closed.segments] == ["line", "cubic", "quadratic", "line"]
     assert closed.nodes[2].type == NodeType.SMOOTH
     assert not open_.closed and open_.nodes[0].pos == (100.5, 800.25)
-    assert (a.anchors[0].name, a.anchors[0].x, a.anchors[0].y) == ("top", 550, 1400)
+    assert (a.anchors[0].name, a.anchors[0].x, a.anchors[0].y, a.anchors[0].color) == (
+        "top",
+        550,
+        1400,
+        "0,0,1,1",
+    )
     assert (a.guidelines[0].y, a.guidelines[0].angle, a.guidelines[0].name) == (250, 0, "bar")
+    assert a.guidelines[0].color == "1,0,0,1"
     assert a.image.file_name == "sketch.png" and a.image.transform == (2, 0, 0, 2, 10, 20)
     assert a.image.color == "1,0,0,0.5"
     assert [c.base for c in font.glyphs["aacute"].components] == ["a", "o"]
