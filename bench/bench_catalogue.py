@@ -17,7 +17,7 @@ import numpy as np
 
 from core.capture.corners import DETECTORS, detect_corners
 from core.capture.measures import approximation_error
-from core.capture.polygon import fewest_vertices, optimal_polygon
+from core.capture.polygon import fewest_vertices, optimal_ise_curve, optimal_polygon
 from core.capture.polygon.chaincode import shape
 from core.capture.polygon.marjisiy import marji_siy
 from core.capture.polygon.samapa import samapa
@@ -116,9 +116,10 @@ def row_text(values):
 
 
 def optimum(points, count, cache):
-    if count not in cache:
-        cache[count] = optimal_polygon(points, count)[1]
-    return cache[count]
+    """Least ISE of any polygon of `count` points (the whole curve up to 40 points, computed once)."""
+    if "curve" not in cache:
+        cache["curve"] = optimal_ise_curve(points, 40)
+    return float(cache["curve"][count])
 
 
 def tables_12_1_and_12_3() -> None:
@@ -134,7 +135,7 @@ dynamic programme's least ISE for the same number of points: no polygon on these
     print("|---|---|---|---|---|---|---|")
     for name, rows in TABLE_12.items():
         p = shape(name)
-        cache: dict[int, float] = {}
+        cache: dict = {}
         for method, dp, cr, mx, ise, fom in rows:
             book = f"{dp} / {cr:.2f} / {mx} / {ise} / {fom}"
             best_book = optimum(p, dp, cache)
@@ -173,7 +174,7 @@ polygon needs for max squared distance <= eps (optimal programme). (=): the row 
     matched = {}
     for name, rows in SAMAPA_TABLES.items():
         p = shape(name)
-        cache: dict[int, float] = {}
+        cache: dict = {}
         matched[name] = 0
         for eps, (dp, mx, ise, fom) in rows.items():
             literal = figures(p, samapa(p, eps))

@@ -7,7 +7,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from core.capture.measures import approximation_error, squared_deviations
-from core.capture.polygon import HEURISTICS, fewest_vertices, optimal_polygon
+from core.capture.polygon import HEURISTICS, fewest_vertices, optimal_ise_curve, optimal_polygon
 from core.capture.polygon.chaincode import SHAPES, decode, encode, shape
 from core.capture.polygon.marjisiy import marji_siy
 from core.capture.polygon.samapa import samapa
@@ -138,31 +138,39 @@ def heuristic_results(points):
         yield f"teh-chin {measure}", teh_chin(points, measure)
 
 
-def assert_optimal_is_a_lower_bound(points):
-    for name, vertices in heuristic_results(points):
-        if len(vertices) < 3:
-            continue
-        _, best = optimal_polygon(points, len(vertices))
-        assert best <= approximation_error(points, vertices).ise + 1e-9, name
+def assert_optimal_is_a_lower_bound(points, results):
+    results = [(name, v) for name, v in results if len(v) >= 3]
+    curve = optimal_ise_curve(points, max(len(v) for _, v in results))
+    for name, vertices in results:
+        assert curve[len(vertices)] <= approximation_error(points, vertices).ise + 1e-9, name
 
 
 @pytest.mark.parametrize("name", sorted(SHAPES))
 def test_optimal_programme_bounds_every_heuristic_on_the_test_shapes(name):
-    assert_optimal_is_a_lower_bound(shape(name))
     p = shape(name)
-    for eps in SAMAPA_ROWS[name]:
-        heuristic = samapa(p, eps)
-        _, best = optimal_polygon(p, len(heuristic))
-        assert best <= approximation_error(p, heuristic).ise + 1e-9
+    by_eps = [(f"samapa {eps}", samapa(p, eps)) for eps in SAMAPA_ROWS[name]]
+    assert_optimal_is_a_lower_bound(p, [*heuristic_results(p), *by_eps])
+    for eps in (1.0, 0.7, 0.4):
         fewest = fewest_vertices(p, eps)
-        assert len(fewest) <= len(heuristic)
+        assert len(fewest) <= len(samapa(p, eps))
         assert squared_deviations(p, fewest).max() <= eps
 
 
-@settings(max_examples=6, derandomize=True, deadline=None)
+def test_the_optimal_curve_agrees_with_single_counts():
+    p = shape("chromosome")
+    curve = optimal_ise_curve(p, 14)
+    for m in (3, 8, 14):
+        vertices, ise = optimal_polygon(p, m)
+        assert len(vertices) == m
+        assert curve[m] == pytest.approx(ise)
+        assert approximation_error(p, vertices).ise == pytest.approx(ise)
+
+
+@settings(max_examples=10, derandomize=True, deadline=None)
 @given(seed=st.integers(0, 10_000))
 def test_optimal_programme_bounds_every_heuristic_on_random_curves(seed):
-    assert_optimal_is_a_lower_bound(random_blob(seed))
+    points = random_blob(seed)
+    assert_optimal_is_a_lower_bound(points, list(heuristic_results(points)))
 
 
 def test_optimal_polygon_is_exact_on_a_polygon_and_keeps_open_ends():

@@ -96,15 +96,37 @@ def optimal_polygon(points, vertices: int, closed: bool = True) -> tuple[np.ndar
     n = len(points)
     if not (3 if closed else 2) <= vertices <= n:
         raise ValueError(f"cannot place {vertices} vertices on a boundary of {n} points")
-    cost = edge_ise(unrolled(points, closed))
     segments = vertices if closed else vertices - 1
-    best, best_start, best_father = np.inf, 0, None
+    best, start, father = min(
+        ((float(g[-1, segments]), s, f) for s, g, f in each_start(points, segments, closed)),
+        key=lambda item: item[:2],
+    )
+    return np.array(sorted({v % n for v in backtrack(father, start, segments)})), best
+
+
+def optimal_ise_curve(points, max_vertices: int, closed: bool = True) -> np.ndarray:
+    """curve[m] = the least ISE of any polygon of m boundary points, for m up to max_vertices (inf below
+    the smallest polygon): every count from one pass of the tables."""
+    points = check_points(points)
+    segments = max_vertices if closed else max_vertices - 1
+    if not 1 <= segments <= len(points):
+        raise ValueError(f"cannot place {max_vertices} vertices on a boundary of {len(points)} points")
+    best = np.min([g[-1] for _, g, _ in each_start(points, segments, closed)], axis=0)
+    curve = np.full(max_vertices + 1, np.inf)
+    if closed:
+        curve[3:] = best[3:]
+    else:
+        curve[2:] = best[1:]
+    return curve
+
+
+def each_start(points: np.ndarray, segments: int, closed: bool):
+    """(start, g, father) of Perez-Vidal's tables for every start point (only the first if open)."""
+    n = len(points)
+    cost = edge_ise(unrolled(points, closed))
     for start in range(n) if closed else [0]:
         g, father = perez_vidal(cost, start, start + n if closed else n - 1, segments)
-        if g[-1, segments] < best:
-            best, best_start, best_father = float(g[-1, segments]), start, father
-    chosen = backtrack(best_father, best_start, segments)
-    return np.array(sorted({v % n for v in chosen})), best
+        yield start, g, father
 
 
 def fewest_vertices(points, epsilon: float, closed: bool = True) -> np.ndarray:
