@@ -37,6 +37,21 @@ def rotated_square(angle_deg, centre=(110.3, 109.6), half_diagonal=75.0) -> np.n
     return np.column_stack([centre[0] + half_diagonal * np.cos(a), centre[1] + half_diagonal * np.sin(a)])
 
 
+def chamfered_square(lo=50.0, hi=170.0) -> np.ndarray:
+    """A pixel square's boundary as marching squares gives it: edge midpoints, corners cut by half a pixel."""
+    h = 0.5
+    corners = [
+        (lo, lo + h),
+        (lo + h, lo),
+        (hi - h, lo),
+        (hi, lo + h),
+        (hi, hi - h),
+        (hi - h, hi),
+        (lo + h, hi),
+    ]
+    return sampled_polygon([*corners, (lo, hi - h)])
+
+
 @pytest.fixture
 def shapes():
     """Named boundaries with their true corner positions."""
@@ -48,6 +63,10 @@ def shapes():
         "triangle": (raster_polygon(triangle), np.array(triangle, float)),
         "tilted square": (raster_polygon(tilted), tilted),
         "sub-pixel tilted square": (sampled_polygon(rotated_square(33)), rotated_square(33)),
+        "marching-squares square": (
+            chamfered_square(),
+            np.array([(50, 50), (170, 50), (170, 170), (50, 170)], float),
+        ),
     }
 
 

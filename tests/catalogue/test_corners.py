@@ -13,7 +13,7 @@ from .conftest import raster_polygon
 METHODS = sorted(DETECTORS)
 # RJ73 and RW75 have no threshold (Sarfraz §11.3.1): every local maximum of the k-cosine is a corner, so
 # the staircase of a digitized slanted edge gives false corners. They are held to axis-aligned shapes.
-AXIS_ALIGNED_ONLY = {"rj73": {"square"}, "rw75": {"square"}}
+AXIS_ALIGNED_ONLY = {name: {"square", "marching-squares square"} for name in ("rj73", "rw75")}
 NO_THRESHOLD = sorted(AXIS_ALIGNED_ONLY)
 
 
@@ -95,7 +95,7 @@ PINNED = {
     ("ms06", "semicircle"): [13, 32, 36, 45, 52, 57, 68, 72, 95],
     ("cs99", "chromosome"): [24, 38, 53],
     ("cs99", "semicircle"): [8, 32, 49, 70, 90],
-    ("rj73", "chromosome"): [0, 2, 6, 10, 11, 16, 17, 19, 24, 28, 31, 38, 42, 43, 53, 56],
+    ("rj73", "chromosome"): [0, 2, 6, 10, 16, 19, 24, 28, 31, 38, 42, 53, 56],
     # FD77 and BT87 find nothing on these small shapes at S = 1500: arms of 60-102 point curves are short
     ("fd77", "chromosome"): [],
     ("bt87", "semicircle"): [],

@@ -88,14 +88,26 @@ def window(i: int, reach: int, n: int, closed: bool) -> np.ndarray:
     return w % n if closed else w[(w >= 0) & (w < n)]
 
 
+def plateau(score: np.ndarray, i: int, closed: bool) -> tuple[int, int]:
+    """First and last index (unwrapped, lo <= i <= hi) of the run of equal scores around i."""
+    n = len(score)
+    lo = hi = i
+    while hi - lo < n - 1 and (closed or lo > 0) and score[(lo - 1) % n] == score[i]:
+        lo -= 1
+    while hi - lo < n - 1 and (closed or hi < n - 1) and score[(hi + 1) % n] == score[i]:
+        hi += 1
+    return lo, hi
+
+
 def suppress_non_maxima(
     strengths: np.ndarray, candidates, reach, closed: bool, ties: str = "first"
 ) -> np.ndarray:
     """The candidates whose strength beats every other candidate's within `reach` points on each side.
 
     `reach` is one number or one per point (RJ73 and Teh-Chin use each point's region of support).
-    `ties`: "first" keeps the lower index of equal strengths, "keep" keeps all of them (>=), "drop" keeps
-    none of them (a strict >, as RJ73 states it).
+    `ties`: "first" keeps the lower index of equal strengths, "keep" keeps all of them (>=), "plateau"
+    treats a run of equal neighbours as one maximum, kept at its middle, that must beat every other point
+    strictly (RJ73's ">", which would otherwise drop both points of a symmetric two-point corner).
     """
     n = len(strengths)
     candidates = np.asarray(candidates, dtype=int)
@@ -109,6 +121,12 @@ def suppress_non_maxima(
     keep = []
     for i in candidates:
         w = window(int(i), int(reach[i]), n, closed)
+        if ties == "plateau":
+            lo, hi = plateau(score, int(i), closed)
+            if i != (lo + hi) // 2 % n:
+                continue
+            run = np.arange(lo, hi + 1) % n
+            w = w[~np.isin(w, run)]
         best = score[w].max() if len(w) else -np.inf
         if score[i] > best or (ties == "keep" and score[i] == best):
             keep.append(i)

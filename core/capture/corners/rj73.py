@@ -3,8 +3,9 @@
 The corner strength is the k-cosine c_ik = a_ik.b_ik / (|a_ik||b_ik|) of the k-vectors a_ik = P_i - P_{i+k},
 b_ik = P_i - P_{i-k} (11.1)-(11.3): -1 on a straight run, rising toward +1 at a sharp corner. Each point's
 best k is found by starting at m = kappa*N and decreasing k while c keeps increasing; i is a corner if its
-best cosine is strictly larger than every point's within n/2 of it. There is no threshold: the single
-parameter kappa bounds the arm length as a fraction of N.
+best cosine is strictly larger than every point's within n/2 of it (a run of equal neighbours counts as
+one point, at its middle: a sub-pixel boundary cuts an axis-aligned corner into two equal points). There
+is no threshold: the single parameter kappa bounds the arm length as a fraction of N.
 """
 
 import numpy as np
@@ -46,9 +47,9 @@ def max_arm(n: int, kappa: float) -> int:
 
 
 def select_by_support(points: np.ndarray, c: np.ndarray, closed: bool) -> Corners:
-    """Corners where the best cosine strictly beats every point's within half its best k (RJ73/RW75)."""
+    """Corners where the best cosine strictly beats every other point's within half its best k (RJ73/RW75)."""
     k, strength = best_support(c)
-    corners = suppress_non_maxima(strength, np.arange(len(points)), k // 2, closed, ties="drop")
+    corners = suppress_non_maxima(strength, np.arange(len(points)), k // 2, closed, ties="plateau")
     corners = corners[strength[corners] > -1.0 + 1e-9]  # a point on a straight run is never a corner
     return make_corners(corners, strength[corners])
 
