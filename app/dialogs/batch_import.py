@@ -26,6 +26,7 @@ def import_images(
     progress.setWindowTitle("Import Images")
     progress.setWindowModality(Qt.WindowModality.WindowModal)
     progress.setMinimumDuration(0)
+    progress.show()
     stack = doc.undo_stack
     imported: list[str] = []
     failures: list[str] = []

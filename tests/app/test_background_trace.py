@@ -137,7 +137,9 @@ def test_batch_import_can_be_cancelled(qtbot, tmp_path):
 
     def cancel() -> None:
         """The user presses Cancel while the first image is being traced."""
-        dialogs = [w for w in QApplication.topLevelWidgets() if isinstance(w, QProgressDialog)]
+        dialogs = [
+            w for w in QApplication.topLevelWidgets() if isinstance(w, QProgressDialog) and w.isVisible()
+        ]
         if dialogs:
             qtbot.mouseClick(dialogs[-1].findChild(QPushButton), Qt.MouseButton.LeftButton)
         else:
@@ -145,4 +147,4 @@ def test_batch_import_can_be_cancelled(qtbot, tmp_path):
 
     QTimer.singleShot(0, cancel)
     imported, _failures = import_images(None, doc, paths)
-    assert 1 <= len(imported) < 4 and sorted(doc.font.glyphs) == sorted(imported)
+    assert imported == ["a"] and sorted(doc.font.glyphs) == ["a"]
