@@ -1,4 +1,4 @@
-"""``glyphsmith convert INPUT -o OUTPUT``: formats from the extensions (.ufo/.otf/.ttf in, .ufo out)."""
+"""``glyphsmith convert INPUT -o OUTPUT``: formats by extension (.ufo/.otf/.ttf/.woff/.woff2 in, .ufo out)."""
 
 from __future__ import annotations
 
@@ -7,11 +7,11 @@ import sys
 
 from core.io import check_writable, open_font, save_font
 
-HELP = "convert a font: .ufo, .otf or .ttf in; .ufo out"
+HELP = "convert a font: .ufo, .otf, .ttf, .woff or .woff2 in; .ufo out"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("input", help="the font to read (.ufo, .otf, .ttf)")
+    parser.add_argument("input", help="the font to read (.ufo, .otf, .ttf, .woff, .woff2)")
     parser.add_argument("-o", "--output", required=True, help="the font to write (.ufo)")
 
 

@@ -13,7 +13,7 @@ HELP = "show a font's names, metrics and contour/segment statistics"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("font", help="the font to describe (.ufo, .otf, .ttf)")
+    parser.add_argument("font", help="the font to describe (.ufo, .otf, .ttf, .woff, .woff2)")
 
 
 def describe(font: Font) -> list[tuple[str, str]]:

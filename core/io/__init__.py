@@ -13,19 +13,20 @@ from pathlib import Path
 from core.errors import GlyphsmithError
 from core.model import Font
 
-READABLE = (".ufo", ".otf", ".ttf")
+BINARY = (".otf", ".ttf", ".woff", ".woff2")
+READABLE = (".ufo", *BINARY)
 WRITABLE = (".ufo",)
 
 
 def open_font(path: str | os.PathLike, warnings: list[str] | None = None) -> Font:
-    """Read a .ufo source or import an .otf/.ttf font into the model."""
+    """Read a .ufo source or import an .otf/.ttf (or WOFF-wrapped) font into the model."""
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix == ".ufo":
         from core.io.ufo import read_font
 
         return read_font(path, warnings)
-    if suffix in (".otf", ".ttf"):
+    if suffix in BINARY:
         from core.io.binary import import_font
 
         return import_font(path, warnings)

@@ -1,4 +1,4 @@
-"""Import of binary fonts (OpenType CFF/CFF2 and TrueType) into the model, so that they can be edited.
+"""Import of binary fonts (OpenType CFF/CFF2 and TrueType, bare or in WOFF/WOFF2) into the model, for editing.
 
 Names, metrics and PostScript hints come from name/head/hhea/OS/2/post/CFF into FontInfo (the UFO
 attributes ufo2ft would write them back from); cmap gives unicodes, hmtx/vmtx the advances, outlines come

@@ -120,3 +120,10 @@ def test_decomposed_composites_match_too(dejavu, dejavu_font):
         ours = DecomposingRecordingPen(glyph_set)
         draw_glyph(dejavu_font.glyphs[name], ours)
         assert ours.value == expected.value, name
+
+
+def test_woff2_imports_like_the_font_inside(texgyre_cff, heros_font, tmp_path):
+    tt = TTFont(texgyre_cff)
+    tt.flavor = "woff2"
+    tt.save(tmp_path / "heros.woff2")
+    assert open_font(tmp_path / "heros.woff2", []) == heros_font
