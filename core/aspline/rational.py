@@ -39,7 +39,8 @@ def _reduce(c: np.ndarray) -> np.ndarray | None:
     out[0] = c[0]
     for i in range(1, k):
         out[i] = (k * c[i] - i * out[i - 1]) / (k - i)
-    if np.allclose(_elevate(out), c, atol=1e-12 * max(1.0, np.abs(c).max())):
+    if np.allclose(_elevate(out), c, rtol=0.0, atol=1e-13 * np.abs(c).max()):
+        out[-1] = c[-1]
         return out
     return None
 
