@@ -9,6 +9,7 @@ from p1 = (0, 0) to p4 = (1, 1) along the diagonal; rectangle (D3) pieces run fr
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -85,12 +86,12 @@ class Cell:
     def p4(self) -> np.ndarray:
         return self.p2 + self.p3 - self.p1
 
-    @property
+    @cached_property
     def A(self) -> np.ndarray:
         """Columns p3 - p1 and p2 - p1: xy = p1 + A (u, v)."""
         return np.column_stack([self.p3 - self.p1, self.p2 - self.p1])
 
-    @property
+    @cached_property
     def M(self) -> np.ndarray:
         """Inverse of A: (u, v) = M (xy - p1), and (3.2) (alpha, beta) = M r."""
         return np.linalg.inv(self.A)

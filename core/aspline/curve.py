@@ -143,13 +143,6 @@ class ImplicitArc:
             t = step
         return float(t), float(np.hypot(*(self.point(t) - p)))
 
-    def distance(self, xy: np.ndarray) -> np.ndarray:
-        """First-order distance |F| / |grad F| of xy points (N, 2) from the implicit curve F = 0."""
-        cell, b = self.piece.cell, self.piece.b
-        uv = cell.to_uv(xy)
-        g = np.moveaxis(bernstein.gradient(b, uv[:, 0], uv[:, 1]), 0, -1) @ cell.M
-        return np.abs(bernstein.evaluate(b, uv[:, 0], uv[:, 1])) / np.linalg.norm(g, axis=-1)
-
     # --- conversion ---------------------------------------------------------------------------------
     def flatten(self, tolerance: float) -> np.ndarray:
         """Polyline by the subdivision display (L332), one level deeper until its vertices and chord
@@ -163,7 +156,7 @@ class ImplicitArc:
             inside = uv[(tau > self.t0) & (tau < self.t1)]
             xy = np.vstack([self.start, cell.to_xy(inside[:, 0], inside[:, 1]), self.end])
             mids = 0.5 * (xy[1:] + xy[:-1])
-            if max(self.distance(xy).max(), self.distance(mids).max()) <= tolerance:
+            if max(implicit.distance(b, cell, xy).max(), implicit.distance(b, cell, mids).max()) <= tolerance:
                 return xy
         raise ValueError(f"tolerance {tolerance} is too small for subdivision to depth {MAX_DEPTH}")
 

@@ -34,7 +34,7 @@ def solve(b: np.ndarray, tau, triangle: bool) -> np.ndarray:
         lo, hi = np.where(below, u, lo), np.where(below, hi, u)
         with np.errstate(divide="ignore", invalid="ignore"):
             step = u - f / slope
-        nxt = np.where((step > lo) & (step < hi), step, 0.5 * (lo + hi))
+        nxt = np.where((step >= lo) & (step <= hi), step, 0.5 * (lo + hi))
         nxt = np.where(f == 0, u, nxt)
         done = np.all((np.abs(nxt - u) <= 1e-14) | (hi - lo <= 1e-14))
         u = nxt
@@ -61,6 +61,32 @@ def curvature_vector(b: np.ndarray, cell: Cell, uv: np.ndarray) -> np.ndarray:
     t = t / np.linalg.norm(t, axis=-1, keepdims=True)
     tht = np.einsum("...i,...ij,...j->...", t, h, t)
     return -(tht / np.einsum("...i,...i->...", g, g))[..., None] * g
+
+
+def distance(b: np.ndarray, cell: Cell, xy: np.ndarray) -> np.ndarray:
+    """First-order distance |F| / |grad F| of xy points (N, 2) from the curve F(x) = G(M (x - p1)) = 0."""
+    uv = cell.to_uv(xy)
+    g = np.moveaxis(bernstein.gradient(b, uv[:, 0], uv[:, 1]), 0, -1) @ cell.M
+    return np.abs(bernstein.evaluate(b, uv[:, 0], uv[:, 1])) / np.linalg.norm(g, axis=-1)
+
+
+class FixedDistance:
+    """``distance`` for many nets of one bidegree over the same cell and points: the Bernstein bases at
+    the points' cell parameters are computed once (for least-squares fitting of a free parameter)."""
+
+    def __init__(self, shape: tuple[int, int], cell: Cell, xy: np.ndarray):
+        uv = cell.to_uv(xy)
+        m, n = shape[0] - 1, shape[1] - 1
+        self.m_t = cell.M
+        self.bu = [bernstein.bernstein(k, uv[:, 0]) for k in (m, max(m - 1, 0))]
+        self.bv = [bernstein.bernstein(k, uv[:, 1]) for k in (n, max(n - 1, 0))]
+
+    def __call__(self, b: np.ndarray) -> np.ndarray:
+        g = np.einsum("in,in->n", self.bu[0], b @ self.bv[0])
+        gu = np.einsum("in,in->n", self.bu[1], bernstein.diff_u(b) @ self.bv[0])
+        gv = np.einsum("in,in->n", self.bu[0], bernstein.diff_v(b) @ self.bv[1])
+        grad = np.stack([gu, gv], axis=-1) @ self.m_t
+        return np.abs(g) / np.linalg.norm(grad, axis=-1)
 
 
 def subdivision_points(b: np.ndarray, depth: int, triangle: bool) -> np.ndarray:

@@ -7,7 +7,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from core.aspline.fit import fit_chain, polyline_distance
+from core.aspline.chain import polyline_distance
+from core.aspline.fit import fit_chain
 from core.model import NodeType, SegmentKind
 from core.splines import build_contour
 
@@ -126,3 +127,20 @@ def test_bad_chains_are_a_clear_error(chain, message):
 def test_bad_epsilon_is_a_clear_error():
     with pytest.raises(ValueError, match="epsilon"):
         fit_chain(np.eye(3)[:, :2], 0.0)
+
+
+@SETTINGS
+@given(blobs(), st.sampled_from([0.5, 2.0]))
+def test_g2_fit_is_within_epsilon_and_joins_g2(chain, eps):
+    result = fit_chain(chain, eps, continuity=2)
+    assert result.error <= eps
+    assert symmetric_distance(result, chain, True) <= eps * (1 + 1e-6)
+    curves = build_contour(result.contour)
+    g2 = [i for i, node in enumerate(result.contour.nodes) if node.type is NodeType.G2]
+    assert g2, "a smooth blob should have curvature-continuous nodes"
+    for i in g2:
+        before, after = curves[i - 1], curves[i]
+        a, b = before.derivative(1.0), after.derivative(0.0)
+        assert abs(a[0] * b[1] - a[1] * b[0]) / (np.linalg.norm(a) * np.linalg.norm(b)) < 1e-9
+        k0, k1 = before.curvature(1.0), after.curvature(0.0)
+        assert abs(k0 - k1) <= 1e-6 * max(abs(k0), abs(k1))
