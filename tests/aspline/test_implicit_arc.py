@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from core.aspline.cell import EdgeData
+from core.aspline.chain import polyline_distance
 from core.aspline.curve import ImplicitArc, curve_of
 from core.aspline.families import Family, build
-from core.aspline.chain import polyline_distance
 from core.geometry import Bezier
 
 GENERIC_T0 = np.array([np.cos(0.9), np.sin(0.9)])
