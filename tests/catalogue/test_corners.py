@@ -129,3 +129,16 @@ def test_tiny_and_degenerate_boundaries_give_valid_corners(method):
             found = detect_corners(points, method, closed=closed)
             assert np.all((found.indices >= 0) & (found.indices < len(points)))
             assert np.all(np.isfinite(found.strengths))
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_corners_do_not_depend_on_position_or_direction(method, shapes):
+    for name, (boundary, _) in shapes.items():
+        found = detect_corners(boundary, method).indices
+        moved = detect_corners(boundary + np.array([37.0, -211.0]), method).indices
+        assert moved.tolist() == found.tolist(), name
+        # reversed travel: the same corners, except that a tie between two equal points may go either way
+        back = len(boundary) - 1 - detect_corners(boundary[::-1], method).indices
+        assert len(back) == len(found), name
+        gaps = np.abs(np.sort(back) - found)
+        assert np.all(np.minimum(gaps, len(boundary) - gaps) <= 1), name
