@@ -6,6 +6,7 @@ naming what changed so that the font grid, glyph windows and previews redraw onl
 
 from __future__ import annotations
 
+from functools import cached_property
 from pathlib import Path
 
 from fontTools.agl import UV2AGL
@@ -47,6 +48,20 @@ class FontDocument(QObject):
         self.undo_stack.setClean()
         if moved:
             self.pathChanged.emit()
+
+    @cached_property
+    def outlines(self):
+        """The document's glyph outlines as QPainterPaths (app.outline.OutlineCache), shared by its views."""
+        from app.outline import OutlineCache
+
+        return OutlineCache(self)
+
+    @cached_property
+    def shaper(self):
+        """Shapes preview text in this font (app.preview.Shaper), shared by its previews."""
+        from app.preview import Shaper
+
+        return Shaper(self)
 
     @property
     def modified(self) -> bool:

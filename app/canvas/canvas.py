@@ -22,7 +22,6 @@ from app.canvas.selection import Selection
 from app.canvas.shape_handles import ShapeHandle, shape_handles
 from app.commands import GlyphEdit
 from app.document import FontDocument
-from app.outline import glyph_path
 from core.model import Glyph, NodeType, SegmentKind
 
 HIT_PIXELS = 6.0
@@ -421,9 +420,7 @@ class GlyphCanvas(QWidget):
         for component in self.glyph.components:
             if component.base in self.doc.font.glyphs:
                 a, b, c, d, e, f = component.transform
-                components.addPath(
-                    QTransform(a, b, c, d, e, f).map(glyph_path(self.doc.font, component.base))
-                )
+                components.addPath(QTransform(a, b, c, d, e, f).map(self.doc.outlines.path(component.base)))
         if self.show_preview:
             painter.setPen(Qt.PenStyle.NoPen)
             painter.setBrush(QColor(0, 0, 0))

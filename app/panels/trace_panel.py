@@ -34,7 +34,7 @@ INVERT = {"auto": None, "no": False, "yes": True}
 
 class TracePanel(QDockWidget):
     def __init__(self, canvas, parent=None) -> None:
-        super().__init__("Background & Trace", parent)
+        super().__init__("Image && Trace", parent)
         self.setObjectName("trace")
         self.canvas = canvas
         body = QWidget()

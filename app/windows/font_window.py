@@ -16,7 +16,7 @@ from app.dialogs.batch_import import import_images
 from app.dialogs.export import ExportDialog
 from app.dialogs.font_info import FontInfoDialog
 from app.document import FontDocument, new_font
-from app.outline import OutlineCache
+from app.preview import PreviewPanel
 from app.recent import add_recent_file, clear_recent_files, recent_files
 from app.shortcuts import set_shortcut
 from app.windows.glyph_grid import GlyphGrid
@@ -55,8 +55,9 @@ class FontWindow(QMainWindow):
     def __init__(self, doc: FontDocument, parent=None) -> None:
         super().__init__(parent)
         self.doc = doc
-        self.outlines = OutlineCache(doc)
-        self.grid = GlyphGrid(doc, self.outlines, self)
+        self.grid = GlyphGrid(doc, doc.outlines, self)
+        self.preview = PreviewPanel(doc, self)
+        self.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, self.preview)
         self.setCentralWidget(self.grid)
         self.glyph_windows: dict[int, GlyphWindow] = {}
         self.grid.glyphActivated.connect(self.open_glyph)

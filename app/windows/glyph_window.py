@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from functools import partial
 
-from PyQt6.QtCore import QPoint, Qt
+from PyQt6.QtCore import QPoint, Qt, QTimer
 from PyQt6.QtGui import QAction, QActionGroup, QKeySequence
 from PyQt6.QtWidgets import QMainWindow, QMenu
 
@@ -13,12 +13,14 @@ from app.canvas.canvas import GlyphCanvas
 from app.document import FontDocument
 from app.panels.inspector import Inspector
 from app.panels.trace_panel import TracePanel
+from app.preview import PreviewPanel, glyph_text
 from app.shortcuts import set_shortcut
 from app.tools.image import ImageTool
 from app.tools.pen import PenTool
 from app.tools.select import SelectTool
 from core.model import Glyph, NodeType, SegmentKind
 
+LIVE_PREVIEW_MS = 100
 NODE_SHORTCUTS = {NodeType.CORNER: "Ctrl+1", NodeType.SMOOTH: "Ctrl+2", NodeType.G2: "Ctrl+3"}
 SEGMENT_SHORTCUTS = {
     SegmentKind.LINE: "Ctrl+Shift+L",
@@ -44,6 +46,14 @@ class GlyphWindow(QMainWindow):
         self.tabifyDockWidget(self.inspector, self.trace_panel)
         self.inspector.raise_()
         self.canvas.imageDropped.connect(self.trace_panel.place)
+        self.preview = PreviewPanel(doc, self)
+        self.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, self.preview)
+        self.preview.field.setText(glyph_text(doc.font, glyph))
+        self._live = QTimer(self)  # previews follow a drag, a few times a second
+        self._live.setSingleShot(True)
+        self._live.setInterval(LIVE_PREVIEW_MS)
+        self._live.timeout.connect(self._refresh_previews)
+        self.canvas.geometryChanged.connect(self._live.start)
         self.canvas.setContextMenuPolicy(Qt.ContextMenuPolicy.CustomContextMenu)
         self.canvas.customContextMenuRequested.connect(self.show_context_menu)
         self.canvas.readoutChanged.connect(self._show_readout)
@@ -53,6 +63,10 @@ class GlyphWindow(QMainWindow):
         doc.glyphChanged.connect(self._glyph_changed)
         self._update_title()
         self.resize(900, 700)
+
+    def _refresh_previews(self) -> None:
+        self.doc.outlines.invalidate(self.glyph.name)
+        self.preview.line.update()
 
     def _update_title(self) -> None:
         self.setWindowTitle(f"{self.glyph.name} — {self.doc.display_name}")

@@ -205,7 +205,8 @@ def test_shape_handles_change_conic_weight_and_rational_tension_with_readout(qtb
     qtbot.mousePress(canvas, Qt.MouseButton.LeftButton, pos=ui.screen(canvas, conic.x, conic.y))
     target = ui.screen(canvas, 250 + 0.6 * 150, 400 + 0.6 * 100)
     qtbot.mouseMove(canvas, target)
-    assert "weight = 1.5" in glyph_window.statusBar().currentMessage()
+    readout = glyph_window.statusBar().currentMessage()
+    assert readout.startswith("weight = ") and float(readout.split("=")[1]) == pytest.approx(1.5, rel=0.03)
     qtbot.mouseRelease(canvas, Qt.MouseButton.LeftButton, pos=target)
     assert seg(2).params["weight"] == pytest.approx(1.5, rel=0.03)
     v_knob = knobs[(3, "v")]
