@@ -42,13 +42,15 @@ def make_corners(indices, strengths) -> Corners:
     return Corners(indices[order], strengths[order])
 
 
-def offset_indices(n: int, offsets: np.ndarray, closed: bool) -> tuple[np.ndarray, np.ndarray]:
-    """Index table idx[i, j] = i + offsets[j] for every point i, and a mask of the entries that exist.
+def offset_indices(n: int, offsets, closed: bool, rows=None) -> tuple[np.ndarray, np.ndarray]:
+    """Index table idx[r, j] = rows[r] + offsets[j] (rows: every point by default), and a mask of the
+    entries that exist.
 
     Closed boundaries wrap modulo n; on open ones entries that fall off either end are masked out (their
     index is clipped so that the table can still be used for gathering).
     """
-    raw = np.arange(n)[:, None] + np.asarray(offsets, dtype=int)[None, :]
+    rows = np.arange(n) if rows is None else np.asarray(rows, dtype=int)
+    raw = rows[:, None] + np.asarray(offsets, dtype=int)[None, :]
     if closed:
         return raw % n, np.ones(raw.shape, dtype=bool)
     valid = (raw >= 0) & (raw < n)

@@ -12,6 +12,8 @@ import numpy as np
 
 from core.capture.corners.base import Corners, make_corners, offset_indices, unique_order
 
+CHUNK = 4_000_000  # triangles tried at once: long boundaries are done in row blocks
+
 
 def opening_angles(points: np.ndarray, d_min: float, d_max: float, closed: bool) -> tuple[np.ndarray, int]:
     """Smallest admissible opening angle (degrees) per point, inf where no triangle fits; and the reach
@@ -21,20 +23,25 @@ def opening_angles(points: np.ndarray, d_min: float, d_max: float, closed: bool)
     reach = int(np.ceil(1.5 * d_max / max(step, 1e-9))) + 1
     reach = min(reach, (n - 1) // 2) if closed else min(reach, n - 1)
     offsets = np.arange(1, reach + 1)
-    fwd, fwd_ok = offset_indices(n, offsets, closed)
-    back, back_ok = offset_indices(n, -offsets, closed)
-    a_vec = points[fwd] - points[:, None, :]
-    b_vec = points[back] - points[:, None, :]
-    a = np.hypot(a_vec[..., 0], a_vec[..., 1])
-    b = np.hypot(b_vec[..., 0], b_vec[..., 1])
-    a_ok = fwd_ok & (a >= d_min) & (a <= d_max)
-    b_ok = back_ok & (b >= d_min) & (b <= d_max)
-    dot = np.einsum("ipc,iqc->ipq", a_vec, b_vec)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        cos = dot / (a[:, :, None] * b[:, None, :])
-    alpha = np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
-    alpha = np.where(a_ok[:, :, None] & b_ok[:, None, :], alpha, np.inf)
-    return alpha.reshape(n, -1).min(axis=1), reach
+    alpha = np.full(n, np.inf)
+    block = max(1, CHUNK // max(1, reach * reach))
+    for first in range(0, n, block):
+        rows = np.arange(first, min(n, first + block))
+        fwd, fwd_ok = offset_indices(n, offsets, closed, rows)
+        back, back_ok = offset_indices(n, -offsets, closed, rows)
+        a_vec = points[fwd] - points[rows, None, :]
+        b_vec = points[back] - points[rows, None, :]
+        a = np.hypot(a_vec[..., 0], a_vec[..., 1])
+        b = np.hypot(b_vec[..., 0], b_vec[..., 1])
+        a_ok = fwd_ok & (a >= d_min) & (a <= d_max)
+        b_ok = back_ok & (b >= d_min) & (b <= d_max)
+        dot = np.einsum("ipc,iqc->ipq", a_vec, b_vec)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            cos = dot / (a[:, :, None] * b[:, None, :])
+        angle = np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
+        angle = np.where(a_ok[:, :, None] & b_ok[:, None, :], angle, np.inf)
+        alpha[rows] = angle.reshape(len(rows), -1).min(axis=1)
+    return alpha, reach
 
 
 def cs99(

@@ -15,14 +15,19 @@ from core.capture.corners.base import Corners, make_corners, offset_indices, sup
 OFF_CURVE = -2.0  # cosine given to k-vectors that run off an open curve's end: below any real cosine
 
 
-def k_cosines(points: np.ndarray, kmax: int, closed: bool) -> np.ndarray:
-    """c[i, k-1] = k-cosine of point i for k = 1..kmax (OFF_CURVE where an arm leaves an open curve)."""
+CHUNK = 2_000_000  # cosines held at once: long boundaries are done in row blocks
+
+
+def k_cosines(points: np.ndarray, kmax: int, closed: bool, rows=None) -> np.ndarray:
+    """c[r, k-1] = k-cosine of point rows[r] (default: every point) for k = 1..kmax (OFF_CURVE where an
+    arm leaves an open curve)."""
     n = len(points)
+    rows = np.arange(n) if rows is None else np.asarray(rows, dtype=int)
     ks = np.arange(1, kmax + 1)
-    fwd, fwd_ok = offset_indices(n, ks, closed)
-    back, back_ok = offset_indices(n, -ks, closed)
-    a = points[:, None, :] - points[fwd]
-    b = points[:, None, :] - points[back]
+    fwd, fwd_ok = offset_indices(n, ks, closed, rows)
+    back, back_ok = offset_indices(n, -ks, closed, rows)
+    a = points[rows, None, :] - points[fwd]
+    b = points[rows, None, :] - points[back]
     norm = np.hypot(a[..., 0], a[..., 1]) * np.hypot(b[..., 0], b[..., 1])
     dot = (a * b).sum(axis=-1)
     c = np.where(norm > 0, dot / np.where(norm > 0, norm, 1.0), OFF_CURVE)
@@ -46,9 +51,16 @@ def max_arm(n: int, kappa: float) -> int:
     return max(1, int(round(kappa * n)))
 
 
-def select_by_support(points: np.ndarray, c: np.ndarray, closed: bool) -> Corners:
-    """Corners where the best cosine strictly beats every other point's within half its best k (RJ73/RW75)."""
-    k, strength = best_support(c)
+def select_by_support(points: np.ndarray, kmax: int, closed: bool, transform=None) -> Corners:
+    """Corners where the best cosine (after `transform`, RW75's averaging) strictly beats every other
+    point's within half its best k (RJ73/RW75)."""
+    n = len(points)
+    k, strength = np.empty(n, dtype=int), np.empty(n)
+    step = max(1, CHUNK // kmax)
+    for first in range(0, n, step):
+        rows = np.arange(first, min(n, first + step))
+        c = k_cosines(points, kmax, closed, rows)
+        k[rows], strength[rows] = best_support(c if transform is None else transform(c))
     corners = suppress_non_maxima(strength, np.arange(len(points)), k // 2, closed, ties="plateau")
     corners = corners[strength[corners] > -1.0 + 1e-9]  # a point on a straight run is never a corner
     return make_corners(corners, strength[corners])
@@ -59,4 +71,4 @@ def rj73(points: np.ndarray, closed: bool = True, kappa: float = 0.05) -> Corner
 
     kappa: the largest arm as a fraction of the number of points N (default 0.05).
     """
-    return select_by_support(points, k_cosines(points, max_arm(len(points), kappa), closed), closed)
+    return select_by_support(points, max_arm(len(points), kappa), closed)

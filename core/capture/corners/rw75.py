@@ -7,17 +7,20 @@ As RJ73, on the k-cosine averaged over t = k/2..k (k even) or (k-1)/2..k (k odd)
 import numpy as np
 
 from core.capture.corners.base import Corners
-from core.capture.corners.rj73 import OFF_CURVE, k_cosines, max_arm, select_by_support
+from core.capture.corners.rj73 import OFF_CURVE, max_arm, select_by_support
 
 
 def averaged_k_cosines(c: np.ndarray) -> np.ndarray:
-    """cbar[i, k-1] = mean of c[i, t-1] over t = max(1, floor(k/2))..k; OFF_CURVE if any term is."""
+    """cbar[i, k-1] = mean of c[i, t-1] over t = max(1, floor(k/2))..k; OFF_CURVE if any term is.
+    Running sums along k keep it O(N kmax)."""
     kmax = c.shape[1]
-    out = np.empty_like(c)
-    for k in range(1, kmax + 1):
-        terms = c[:, max(1, k // 2) - 1 : k]
-        out[:, k - 1] = np.where((terms == OFF_CURVE).any(axis=1), OFF_CURVE, terms.mean(axis=1))
-    return out
+    ks = np.arange(1, kmax + 1)
+    lo = np.maximum(1, ks // 2)  # first t of each average
+    off = c == OFF_CURVE
+    total = np.concatenate([np.zeros((len(c), 1)), np.cumsum(np.where(off, 0.0, c), axis=1)], axis=1)
+    offs = np.concatenate([np.zeros((len(c), 1), dtype=int), np.cumsum(off, axis=1)], axis=1)
+    mean = (total[:, ks] - total[:, lo - 1]) / (ks - lo + 1)
+    return np.where(offs[:, ks] - offs[:, lo - 1] > 0, OFF_CURVE, mean)
 
 
 def rw75(points: np.ndarray, closed: bool = True, kappa: float = 0.05) -> Corners:
@@ -25,5 +28,4 @@ def rw75(points: np.ndarray, closed: bool = True, kappa: float = 0.05) -> Corner
 
     kappa: the largest arm as a fraction of the number of points N (default 0.05).
     """
-    c = averaged_k_cosines(k_cosines(points, max_arm(len(points), kappa), closed))
-    return select_by_support(points, c, closed)
+    return select_by_support(points, max_arm(len(points), kappa), closed, averaged_k_cosines)

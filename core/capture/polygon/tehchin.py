@@ -16,24 +16,35 @@ from core.capture.polygon.chaincode import encode
 MEASURES = ("k-cosine", "k-curvature", "1-curvature")
 
 
+def chord_terms(points: np.ndarray, idx: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """l_ik, the signed distance d_ik of p_i to the chord p_{i-k} p_{i+k}, and d_ik / l_ik, for i in idx."""
+    n = len(points)
+    a, b = points[(idx - k) % n], points[(idx + k) % n]
+    chord = b - a
+    length = np.hypot(chord[:, 0], chord[:, 1])
+    rel = points[idx] - a
+    safe = np.where(length > 0, length, 1.0)
+    signed = (chord[:, 0] * rel[:, 1] - chord[:, 1] * rel[:, 0]) / safe
+    return length, signed, signed / safe
+
+
 def regions_of_support(points: np.ndarray) -> np.ndarray:
-    """k_i of every point of a closed curve (Step 1); at most (n - 1) // 2."""
+    """k_i of every point of a closed curve (Step 1); at most (n - 1) // 2. Grows k only for the points
+    still growing, so memory stays O(n)."""
     n = len(points)
     kmax = max(1, (n - 1) // 2)
-    ks = np.arange(1, kmax + 2)
-    i = np.arange(n)[:, None]
-    a, b = points[(i - ks) % n], points[(i + ks) % n]
-    chord = b - a
-    length = np.hypot(chord[..., 0], chord[..., 1])
-    rel = points[:, None, :] - a
-    signed = (chord[..., 0] * rel[..., 1] - chord[..., 1] * rel[..., 0]) / np.where(length > 0, length, 1.0)
-    ratio = signed / np.where(length > 0, length, 1.0)
-    stop = (length[:, :-1] >= length[:, 1:]) | (
-        ((signed[:, :-1] > 0) & (ratio[:, :-1] >= ratio[:, 1:]))
-        | ((signed[:, :-1] < 0) & (ratio[:, :-1] <= ratio[:, 1:]))
-    )
-    stop[:, -1] = True
-    return np.argmax(stop, axis=1) + 1
+    k_i = np.full(n, kmax)
+    active = np.arange(n)
+    length, signed, ratio = chord_terms(points, active, 1)
+    for k in range(1, kmax):
+        if not len(active):
+            break
+        length2, signed2, ratio2 = chord_terms(points, active, k + 1)
+        stop = (length >= length2) | ((signed > 0) & (ratio >= ratio2)) | ((signed < 0) & (ratio <= ratio2))
+        k_i[active[stop]] = k
+        go = ~stop
+        active, length, signed, ratio = active[go], length2[go], signed2[go], ratio2[go]
+    return k_i
 
 
 def one_curvature(points: np.ndarray) -> np.ndarray:
@@ -44,23 +55,21 @@ def one_curvature(points: np.ndarray) -> np.ndarray:
 
 
 def k_curvature(points: np.ndarray, k: np.ndarray) -> np.ndarray:
-    """Mean of the k codes leaving p_i minus the mean of the k codes arriving up to p_i (12.11)."""
+    """Mean of the k codes leaving p_i minus the mean of the k codes arriving up to p_i (12.11), from prefix
+    sums of the chain code unwrapped over three laps (k <= n/2)."""
     n = len(points)
     turns = one_curvature(points)
     arriving = np.roll(encode(points), 1)
-    unwrapped = arriving[0] + np.concatenate([[0], np.cumsum(turns[:-1])])  # f_0 .. f_{n-1}
+    lap = arriving[0] + np.concatenate([[0], np.cumsum(turns[:-1])])  # f_0 .. f_{n-1}, unwrapped
     total = turns.sum()  # +-8 once round a simple closed curve
+    f = np.concatenate([lap - total, lap, lap + total])  # f_j for j = -n .. 2n-1
+    prefix = np.concatenate([[0], np.cumsum(f)])
 
-    def f(j):
-        return unwrapped[j % n] + total * (j // n)
+    def window_sum(first, last):  # sum of f_j for j = first..last
+        return prefix[last + n + 1] - prefix[first + n]
 
-    kmax = int(k.max())
-    t = np.arange(1, kmax + 1)
-    i = np.arange(n)[:, None]
-    use = t[None, :] <= k[:, None]
-    ahead = np.where(use, f(i + t), 0).sum(axis=1) / k
-    behind = np.where(use, f(i - t + 1), 0).sum(axis=1) / k
-    return ahead - behind
+    i = np.arange(n)
+    return (window_sum(i + 1, i + k) - window_sum(i - k + 1, i)) / k
 
 
 def significance(points: np.ndarray, k: np.ndarray, measure: str) -> np.ndarray:
