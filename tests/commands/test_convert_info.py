@@ -90,16 +90,26 @@ def corrupt_table(tmp_path: Path) -> Path:
     ],
     ids=["missing", "not-a-font", "broken-glif", "broken-plist", "corrupt-table"],
 )
-def test_bad_input_is_one_line_exit_2_and_nothing_written(make, problem, tmp_path):
+def test_bad_input_is_one_line_exit_2_and_nothing_written(make, problem, tmp_path, capsys):
     source = make(tmp_path)
+    capsys.readouterr()
     out = tmp_path / "out"
     out.mkdir()
     for command in (["convert", str(source), "-o", str(out / "x.ufo")], ["info", str(source)]):
-        result = glyphsmith(*command)
-        assert result.returncode == 2, result.stderr
-        assert problem in result.stderr
-        assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.stderr
+        assert main(command) == 2
+        err = capsys.readouterr().err
+        assert problem in err and len(err.strip().splitlines()) == 1
     assert os.listdir(out) == []
+
+
+def test_the_installed_command_reports_bad_input_without_a_traceback(tmp_path):
+    result = glyphsmith("convert", str(broken_glif(tmp_path)), "-o", str(tmp_path / "out.ufo"))
+    assert result.returncode == 2
+    assert (
+        result.stderr.startswith("glyphsmith convert: ") and "broken.ufo: not a readable UFO" in result.stderr
+    )
+    assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.stderr
+    assert not (tmp_path / "out.ufo").exists()
 
 
 def test_unwritable_output_format_is_refused_before_reading(tmp_path, capsys):

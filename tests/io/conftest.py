@@ -114,3 +114,18 @@ def texgyre_cff() -> Path:
         if (folder / "texgyreheros-regular.otf").exists():
             return folder / "texgyreheros-regular.otf"
     pytest.skip("texgyreheros-regular.otf missing (Debian package fonts-texgyre)")
+
+
+@pytest.fixture(scope="session")
+def dejavu_font(dejavu):
+    """DejaVu Sans imported once for the session; tests that change it work on a copy."""
+    from core.io.binary import import_font
+
+    return import_font(dejavu, [])
+
+
+@pytest.fixture(scope="session")
+def heros_font(texgyre_cff):
+    from core.io.binary import import_font
+
+    return import_font(texgyre_cff, [])

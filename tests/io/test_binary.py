@@ -8,16 +8,6 @@ from core.io.binary import import_font
 from core.model.pens import draw_glyph
 
 
-@pytest.fixture(scope="module")
-def dejavu_font(dejavu):
-    return import_font(dejavu, [])
-
-
-@pytest.fixture(scope="module")
-def heros_font(texgyre_cff):
-    return import_font(texgyre_cff, [])
-
-
 def recorded(glyph) -> list:
     pen = RecordingPen()
     draw_glyph(glyph, pen)

@@ -4,7 +4,6 @@ from pathlib import Path
 
 import pytest
 
-from core.io.binary import import_font
 from core.io.ufo import read_font, write_font
 from core.model import Font
 
@@ -27,26 +26,16 @@ def subset(font: Font, count: int) -> Font:
     return font
 
 
-@pytest.fixture(params=["dejavu", "texgyre_cff"])
-def converted(request, tmp_path) -> Path:
-    """A UFO converted from the real font, as ``glyphsmith convert`` writes it."""
-    font = import_font(request.getfixturevalue(request.param), [])
-    if request.param == "dejavu":
-        font = subset(font, DEJAVU_GLYPHS)
-    write_font(font, tmp_path / "converted.ufo")
-    return tmp_path / "converted.ufo"
-
-
-def test_converted_font_round_trips_identically(converted, tmp_path):
+@pytest.mark.parametrize("which", ["dejavu_font", "heros_font"])
+def test_converted_font_round_trips_identically(which, request, tmp_path):
+    imported = request.getfixturevalue(which)
+    if which == "dejavu_font":
+        imported = subset(imported.copy(), DEJAVU_GLYPHS)
+    converted = tmp_path / "converted.ufo"
+    write_font(imported, converted)  # what ``glyphsmith convert`` writes
     first = read_font(converted)
+    assert first == imported  # the UFO keeps everything the import produced
     assert len(first.glyphs) >= 800 and first.kerning
     write_font(first, tmp_path / "saved.ufo")
-    second = read_font(tmp_path / "saved.ufo")
-    assert second == first
+    assert read_font(tmp_path / "saved.ufo") == first
     assert tree(tmp_path / "saved.ufo") == tree(converted)
-
-
-def test_import_then_ufo_keeps_the_imported_model(texgyre_cff, tmp_path):
-    imported = import_font(texgyre_cff, [])
-    write_font(imported, tmp_path / "heros.ufo")
-    assert read_font(tmp_path / "heros.ufo") == imported
