@@ -27,7 +27,7 @@ class CaptureOptions:
     tolerance: float | None = None
     # corners
     corner_method: str = "twoscale"
-    corner_angle: float = 28.0  # degrees of turn that make a corner
+    corner_angle: float = 35.0  # degrees of turn that make a corner
     # fitting
     max_newton_rounds: int = 4
     conics: bool = True  # circular/conic arcs where they beat cubics (a disc becomes four arcs)

@@ -10,12 +10,12 @@ import numpy as np
 
 from core.capture.binarize import binarize
 from core.capture.boundary import Boundary, trace_boundaries
+from core.capture.corners import detect_corners
 from core.capture.fit import FitSettings, Piece, fit_boundary
 from core.capture.load import load_image
 from core.capture.options import DEFAULT_OPTIONS, CaptureOptions
 from core.capture.place import place_contours
 from core.capture.structure import clean_pieces, pieces_to_contour
-from core.capture.twoscale import twoscale
 from core.model import Contour, Glyph
 
 BINARY_TOLERANCE = 0.6  # px: a binary edge is known to +-0.5 px (and a fit is judged on raw points)
@@ -49,12 +49,13 @@ def settings_for(boundaries: list[Boundary], graded: bool, options: CaptureOptio
 
 
 def detect(points: np.ndarray, settings: FitSettings, options: CaptureOptions) -> np.ndarray:
-    if options.corner_method == "twoscale":
-        idx, _ = twoscale(points, scale=settings.scale, angle=options.corner_angle)
-        return idx
-    from core.capture.corners import detect_corners
-
-    return detect_corners(points, method=options.corner_method).indices
+    """Corner indices of one boundary by the chosen detector (twoscale gets the feature scale and angle)."""
+    params = (
+        {"scale": settings.scale, "angle": options.corner_angle}
+        if options.corner_method == "twoscale"
+        else {}
+    )
+    return detect_corners(points, method=options.corner_method, **params).indices
 
 
 def trace_pieces(

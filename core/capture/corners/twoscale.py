@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from core.capture.arclength import cumulative_length, points_at
+from core.capture.corners.base import Corners, make_corners
 
 
 def chord_angle(points: np.ndarray, s: np.ndarray, total: float, a: float) -> np.ndarray:
@@ -39,12 +40,12 @@ def corner_strength(points: np.ndarray, scale: float) -> np.ndarray:
     return np.degrees(np.where(phi * t1 > 0, np.minimum(np.abs(phi), np.abs(t1)), 0.0))
 
 
-def twoscale(points, closed: bool = True, scale: float = 2.5, angle: float = 28.0):
-    """Corner indices (ascending) and strengths (degrees of turn) of a closed sub-pixel boundary."""
+def twoscale(points, closed: bool = True, scale: float = 2.5, angle: float = 35.0) -> Corners:
+    """Corners (strength = degrees of turn) of a closed sub-pixel boundary; arm length ``scale`` in px."""
     pts = np.asarray(points, float)
     n = len(pts)
     if n < 5 or not closed:
-        return np.zeros(0, int), np.zeros(0)
+        return Corners()
     strength = corner_strength(pts, scale)
     s, total = cumulative_length(pts)
     order = np.argsort(-strength, kind="stable")
@@ -60,4 +61,4 @@ def twoscale(points, closed: bool = True, scale: float = 2.5, angle: float = 28.
         d = np.minimum(d, total - d)
         blocked |= d < scale
     idx = np.array(sorted(taken), int)
-    return idx, strength[idx]
+    return make_corners(idx, strength[idx])
