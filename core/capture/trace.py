@@ -11,6 +11,7 @@ import numpy as np
 from core.capture.binarize import binarize
 from core.capture.boundary import Boundary, trace_boundaries
 from core.capture.corners import detect_corners
+from core.capture.corners.twoscale import twoscale
 from core.capture.fit import FitSettings, Piece, fit_boundary
 from core.capture.load import load_image
 from core.capture.options import DEFAULT_OPTIONS, CaptureOptions
@@ -50,12 +51,9 @@ def settings_for(boundaries: list[Boundary], graded: bool, options: CaptureOptio
 
 def detect(points: np.ndarray, settings: FitSettings, options: CaptureOptions) -> np.ndarray:
     """Corner indices of one boundary by the chosen detector (twoscale gets the feature scale and angle)."""
-    params = (
-        {"scale": settings.scale, "angle": options.corner_angle}
-        if options.corner_method == "twoscale"
-        else {}
-    )
-    return detect_corners(points, method=options.corner_method, **params).indices
+    if options.corner_method == "twoscale":
+        return twoscale(points, scale=settings.scale, angle=options.corner_angle).indices
+    return detect_corners(points, method=options.corner_method).indices
 
 
 def trace_pieces(

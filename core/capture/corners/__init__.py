@@ -15,7 +15,6 @@ from core.capture.corners.ms06 import ms06
 from core.capture.corners.rj73 import rj73
 from core.capture.corners.rw75 import rw75
 from core.capture.corners.sam06 import sam06
-from core.capture.corners.twoscale import twoscale
 
 DETECTORS: dict[str, Callable[..., Corners]] = {
     "sam06": sam06,
@@ -25,7 +24,6 @@ DETECTORS: dict[str, Callable[..., Corners]] = {
     "fd77": fd77,
     "rw75": rw75,
     "rj73": rj73,
-    "twoscale": twoscale,
 }
 
 
