@@ -17,7 +17,7 @@ XWININFO = shutil.which("xwininfo")
 GLYPHSMITH = Path(sys.executable).with_name("glyphsmith")
 
 
-def start_xvfb() -> tuple[subprocess.Popen, str]:
+def launch_xvfb() -> tuple[subprocess.Popen, str]:
     """Xvfb on a display number it picks itself (-displayfd), so parallel runs never collide."""
     read, write = os.pipe()
     server = subprocess.Popen(
@@ -29,10 +29,26 @@ def start_xvfb() -> tuple[subprocess.Popen, str]:
     os.close(write)
     with os.fdopen(read) as pipe:
         number = pipe.readline().strip()
-    if not number:
-        server.kill()
-        pytest.fail("Xvfb did not report a display number")
     return server, f":{number}"
+
+
+def answers(display: str) -> bool:
+    probe = subprocess.run([XWININFO, "-root"], env={**os.environ, "DISPLAY": display}, capture_output=True)
+    return probe.returncode == 0
+
+
+def start_xvfb(attempts: int = 3) -> tuple[subprocess.Popen, str]:
+    """A running Xvfb that answers clients; a server that dies or does not answer is replaced."""
+    for _ in range(attempts):
+        server, display = launch_xvfb()
+        deadline = time.monotonic() + 5
+        while display != ":" and server.poll() is None and time.monotonic() < deadline:
+            if answers(display):
+                return server, display
+            time.sleep(0.1)
+        server.kill()
+        server.wait(timeout=10)
+    pytest.fail(f"Xvfb did not start in {attempts} attempts")
 
 
 def viewable_window(display: str, title: str) -> bool:
