@@ -26,7 +26,8 @@ def assign_glyph(target: Glyph, state: Glyph) -> None:
 
 
 class GlyphEdit(QUndoCommand):
-    """A change to one glyph, from snapshot ``before`` to snapshot ``after``."""
+    """A change to one glyph, from snapshot ``before`` to its state when the command is made (the edit
+    is already done then, so the first redo only announces it)."""
 
     def __init__(self, doc: FontDocument, glyph: Glyph, before: Glyph, text: str) -> None:
         super().__init__(text)
@@ -34,12 +35,17 @@ class GlyphEdit(QUndoCommand):
         self.glyph = glyph
         self.before = before
         self.after = glyph.copy()
+        self.done = True
 
     def _apply(self, state: Glyph) -> None:
         assign_glyph(self.glyph, state)
         self.doc.glyphChanged.emit(self.glyph.name)
 
     def redo(self) -> None:
+        if self.done:
+            self.done = False
+            self.doc.glyphChanged.emit(self.glyph.name)
+            return
         self._apply(self.after)
 
     def undo(self) -> None:

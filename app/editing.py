@@ -140,10 +140,9 @@ def delete_nodes(glyph: Glyph, selected: dict[int, set[int]]) -> None:
                     contour.nodes[(ni + 1) % n],
                 )
                 del contour.segments[ni]
-            elif ni == 0:
-                del contour.segments[0]
-            elif ni == n - 1:
-                del contour.segments[-1]
+            elif ni in (0, n - 1):
+                if contour.segments:  # an end node takes its one segment along
+                    contour.segments.pop(0 if ni == 0 else -1)
             else:
                 contour.segments[ni - 1] = merged_segment(
                     contour.segments[ni - 1],

@@ -20,7 +20,7 @@ from PyQt6.QtWidgets import QWidget
 from app.canvas.scene import GlyphScene
 from app.canvas.selection import Selection
 from app.canvas.shape_handles import ShapeHandle, shape_handles
-from app.commands import GlyphEdit
+from app.commands import GlyphEdit, assign_glyph
 from app.document import FontDocument
 from core.model import Glyph, NodeType, SegmentKind
 
@@ -67,6 +67,7 @@ class GlyphCanvas(QWidget):
         self._pan_from: QPointF | None = None
         self._space_down = False
         self._drag_before: Glyph | None = None
+        self._live_push = False
         self._image_cache: tuple[str, QImage] | None = None
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         self.setMouseTracking(True)
@@ -147,9 +148,16 @@ class GlyphCanvas(QWidget):
     # -- editing -------------------------------------------------------------------------------------
     @contextmanager
     def edit(self, text: str):
-        """Change the glyph in the body; one undo step when something changed."""
+        """Change the glyph in the body; one undo step when something changed. If the body fails, the
+        glyph is put back as it was, so a failed edit leaves nothing half done."""
         before = self.glyph.copy()
-        yield
+        try:
+            yield
+        except BaseException:
+            assign_glyph(self.glyph, before)
+            self.scene.rebuild()
+            self.selection.prune(self.glyph)
+            raise
         self._push_if_changed(before, text)
 
     def begin_drag(self) -> None:
@@ -158,14 +166,19 @@ class GlyphCanvas(QWidget):
     def end_drag(self, text: str) -> None:
         before, self._drag_before = self._drag_before, None
         if before is not None:
-            self._push_if_changed(before, text)
+            self._push_if_changed(before, text, live=True)
 
-    def _push_if_changed(self, before: Glyph, text: str) -> None:
-        if before != self.glyph:
-            self.doc.undo_stack.push(GlyphEdit(self.doc, self.glyph, before, text))
-        else:
-            self.scene.rebuild()
+    def _push_if_changed(self, before: Glyph, text: str, live: bool = False) -> None:
+        """Push the edit. After a drag (``live``) the scene already shows it, having refitted as the mouse
+        moved, so it is not derived again; other edits changed what the scene has not seen."""
+        if before == self.glyph:
             self.update()
+            return
+        self._live_push = live
+        try:
+            self.doc.undo_stack.push(GlyphEdit(self.doc, self.glyph, before, text))
+        finally:
+            self._live_push = False
 
     def moved(self, changed: dict[int, set[int]], rebuilt: set[int] = frozenset()) -> None:
         """Nodes moved during a drag (``changed``: {contour: nodes}) or handles and shape parameters
@@ -178,7 +191,8 @@ class GlyphCanvas(QWidget):
 
     def _glyph_changed(self, name: str) -> None:
         if name == self.glyph.name:
-            self.scene.rebuild()
+            if not (self._live_push and self.scene.matches(self.glyph)):
+                self.scene.rebuild()
             self.selection.prune(self.glyph)
             self.selectionChanged.emit()
             self.update()

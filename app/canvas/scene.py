@@ -17,12 +17,14 @@ from core.model import Contour, Glyph
 from core.splines import SplineContour
 
 DRAW_TOLERANCE = 0.05  # font units: how far a drawn cubic piece may stray from the exact curve
+PIECE_CACHE_LIMIT = 20_000  # cubic pieces kept by curve, so undo and redo do not fit curves again
 
 
 class _Polygon:
     """Stand-in for a contour its scheme rejected: a line per segment, and the reason."""
 
     def __init__(self, contour: Contour, reason: str) -> None:
+        self.contour = contour
         self.reason = reason
         nodes = contour.nodes
         self.curves = [
@@ -33,7 +35,15 @@ class _Polygon:
 class GlyphScene:
     def __init__(self, glyph: Glyph) -> None:
         self.glyph = glyph
+        self._piece_cache: dict[bytes, list] = {}
         self.rebuild()
+
+    def matches(self, glyph: Glyph) -> bool:
+        """Whether the scene was derived from exactly these contour objects (so it is up to date after a
+        live edit of them)."""
+        return len(self.splines) == len(glyph.contours) and all(
+            getattr(sc, "contour", None) is c for sc, c in zip(self.splines, glyph.contours, strict=True)
+        )
 
     def rebuild(self) -> None:
         """Derive everything again (after undo, a structural edit or a change made elsewhere)."""
@@ -81,9 +91,18 @@ class GlyphScene:
         self._compose()
         return count
 
-    @staticmethod
-    def _pieces(curves: list) -> list[list]:
-        return [cubics for cubics, _error in curves_to_cubics(curves, DRAW_TOLERANCE)] if curves else []
+    def _pieces(self, curves: list) -> list[list]:
+        """Each curve's cubic pieces; curves seen before (same control points and weights) are not fitted
+        again."""
+        keys = [curve.homogeneous.tobytes() for curve in curves]
+        missing = [i for i, key in enumerate(keys) if key not in self._piece_cache]
+        if missing:
+            if len(self._piece_cache) > PIECE_CACHE_LIMIT:
+                self._piece_cache.clear()
+            fitted = curves_to_cubics([curves[i] for i in missing], DRAW_TOLERANCE)
+            for i, (cubics, _error) in zip(missing, fitted, strict=True):
+                self._piece_cache[keys[i]] = cubics
+        return [self._piece_cache[key] for key in keys]
 
     def _contour_path(self, ci: int) -> QPainterPath:
         contour = self.glyph.contours[ci]
