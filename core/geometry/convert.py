@@ -12,6 +12,7 @@ from fontTools.cu2qu import curve_to_quadratic
 from fontTools.cu2qu.cu2qu import SPLINE_MAX_D3
 
 from core.geometry import bernstein
+from core.geometry.chain import pieces_of, quadratic_pieces
 from core.geometry.fit import RELATIVE_FLOOR, Pieces, fit_curves
 from core.geometry.flatten import check_tolerance
 
@@ -36,8 +37,23 @@ def _check_floor(ctrl: np.ndarray, tol: float) -> None:
 
 
 def _convert(curves: Sequence, max_error: float, degree: int, cubic_route=None) -> list:
-    """Shared driver: exact elevation of low polynomial degrees, ``cubic_route`` for polynomial cubics
-    (when given), the fitter for everything else; batched by degree."""
+    """Shared driver over the curves' pieces (a chain's results are its pieces' results in order, with
+    the largest error)."""
+    pieces = [pieces_of(c) for c in curves]
+    flat = [p for ps in pieces for p in ps]
+    results = _convert_pieces(flat, max_error, degree, cubic_route)
+    if len(flat) == len(curves):
+        return results
+    out, k = [], 0
+    for ps in pieces:
+        part, k = results[k : k + len(ps)], k + len(ps)
+        out.append(([c for r in part for c in r[0]], max(r[1] for r in part)))
+    return out
+
+
+def _convert_pieces(curves: Sequence, max_error: float, degree: int, cubic_route) -> list:
+    """Exact elevation of low polynomial degrees, ``cubic_route`` for polynomial cubics (when given), the
+    fitter for everything else; batched by degree."""
     tol = check_tolerance(max_error)
     results: list = [None] * len(curves)
     for n, idx, ctrl, rational in _groups(curves):
@@ -69,14 +85,6 @@ def curves_to_cubics(curves: Sequence, max_error: float) -> list[tuple[list[np.n
     return _convert(curves, max_error, 3)
 
 
-def _spline_pieces(spline: list) -> np.ndarray:
-    """Quadratic segments (k, 3, 2) of a TrueType spline with implied on-curve points."""
-    pts = np.asarray(spline, dtype=float)
-    off = pts[1:-1]
-    on = np.vstack([pts[:1], (off[:-1] + off[1:]) / 2, pts[-1:]])
-    return np.stack([on[:-1], off, on[1:]], axis=1)
-
-
 def _cu2qu_candidates(cubic: np.ndarray, tol: float) -> list[np.ndarray]:
     """cu2qu's splines for the cubic, from its own answer at ``tol`` down to fewer quadratics.
 
@@ -84,16 +92,16 @@ def _cu2qu_candidates(cubic: np.ndarray, tol: float) -> list[np.ndarray]:
     of fewer quadratics may already be within ``tol`` geometrically; the caller measures them.
     """
     own = curve_to_quadratic(cubic.tolist(), tol)
-    candidates = [_spline_pieces(own)]
+    candidates = [quadratic_pieces(own)]
     count = len(own) - 2
     if count > 1:
         d3 = float(np.hypot(*(cubic[3] - 3 * cubic[2] + 3 * cubic[1] - cubic[0])))
         for n in range(count - 1, 1, -1):
             spline = curve_to_quadratic(cubic.tolist(), d3 / SPLINE_MAX_D3[n] * 1.000001)
-            candidates.append(_spline_pieces(spline))
+            candidates.append(quadratic_pieces(spline))
         single = curve_to_quadratic(cubic.tolist(), 1e300)
         if len(single) == 3:
-            candidates.append(_spline_pieces(single))
+            candidates.append(quadratic_pieces(single))
     return candidates
 
 

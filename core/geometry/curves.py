@@ -46,7 +46,32 @@ class Curve(Protocol):
     def to_quadratics(self, max_error: float) -> tuple[list[np.ndarray], float]: ...
 
 
-class BernsteinCurve:
+class BatchConverted:
+    """flatten / to_cubics / to_quadratics of one curve through the batched functions, which handle every
+    kind (and open chains into their pieces)."""
+
+    __slots__ = ()
+
+    def flatten(self, tolerance: float) -> np.ndarray:
+        """Polyline (N, 2) within ``tolerance`` of the curve, guaranteed by a derivative bound."""
+        from core.geometry.flatten import flatten_curves
+
+        return flatten_curves([self], tolerance)[0]
+
+    def to_cubics(self, max_error: float) -> tuple[list[np.ndarray], float]:
+        """Fewest cubic Béziers within ``max_error`` (measured geometric distance) and that distance."""
+        from core.geometry.convert import curves_to_cubics
+
+        return curves_to_cubics([self], max_error)[0]
+
+    def to_quadratics(self, max_error: float) -> tuple[list[np.ndarray], float]:
+        """Fewest quadratic Béziers within ``max_error`` (measured geometric distance) and that distance."""
+        from core.geometry.convert import curves_to_quadratics
+
+        return curves_to_quadratics([self], max_error)[0]
+
+
+class BernsteinCurve(BatchConverted):
     """Shared code of the three kinds: a (rational) Bézier curve on homogeneous control points."""
 
     __slots__ = ("_h",)
@@ -248,25 +273,6 @@ class BernsteinCurve:
             raise ValueError(f"nearest() takes one point (x, y), got shape {p.shape}")
         t, d = self.foot_points(p[None])
         return float(t[0]), float(d[0])
-
-    # --- conversion -------------------------------------------------------------------------------
-    def flatten(self, tolerance: float) -> np.ndarray:
-        """Polyline (N, 2) within ``tolerance`` of the curve, guaranteed by a derivative bound."""
-        from core.geometry.flatten import flatten_curves
-
-        return flatten_curves([self], tolerance)[0]
-
-    def to_cubics(self, max_error: float) -> tuple[list[np.ndarray], float]:
-        """Fewest cubic Béziers within ``max_error`` (measured geometric distance) and that distance."""
-        from core.geometry.convert import curves_to_cubics
-
-        return curves_to_cubics([self], max_error)[0]
-
-    def to_quadratics(self, max_error: float) -> tuple[list[np.ndarray], float]:
-        """Fewest quadratic Béziers within ``max_error`` (measured geometric distance) and that distance."""
-        from core.geometry.convert import curves_to_quadratics
-
-        return curves_to_quadratics([self], max_error)[0]
 
 
 class Line(BernsteinCurve):

@@ -15,6 +15,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from core.geometry import bernstein
+from core.geometry.chain import CurveChain, pieces_of
 
 # Refuse to produce more than this many points for one call: the tolerance is absurd for the size.
 MAX_POINTS = 2_000_000
@@ -115,6 +116,8 @@ def flatten_curves(curves: Sequence, tolerance: float) -> list[np.ndarray]:
     """One polyline (N_i, 2) per curve, each within ``tolerance`` of its curve (bound, see module doc)."""
     if not curves:
         return []
+    if any(isinstance(c, CurveChain) for c in curves):
+        return flatten_contours([pieces_of(c) for c in curves], tolerance)
     out, counts = _batched(curves, tolerance)
     return np.split(out, np.cumsum(counts)[:-1])
 
@@ -125,6 +128,7 @@ def flatten_contours(contours: Sequence[Sequence], tolerance: float) -> list[np.
     Each is within ``tolerance`` of its curves (bound, see module doc); a closed chain's polyline ends
     where it starts.
     """
+    contours = [[p for c in chain for p in pieces_of(c)] for chain in contours]
     curves = [c for chain in contours for c in chain]
     if not curves:
         return [np.empty((0, 2)) for _ in contours]

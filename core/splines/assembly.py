@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from core.geometry import quadratic_spline
 from core.model import Contour, NodeType, SegmentKind
 from core.splines import conics
 from core.splines.parameters import ConicSpec, Settings, conic_spec, is_auto, settings, shape
@@ -56,7 +57,7 @@ def plan(contour: Contour) -> Plan:
     contour.validate()
     s = settings(contour)
     n, nseg = len(contour.nodes), len(contour.segments)
-    if n < 2:
+    if n < 2 and not _is_spline_loop(contour):
         raise ValueError("a contour needs at least two nodes")
     v, w = np.full(nseg, 3.0), np.full(nseg, 3.0)
     fixed, arcs, specs = [], [], {}
@@ -81,6 +82,13 @@ def plan(contour: Contour) -> Plan:
     return Plan(
         s, contour.closed, n, nseg, fixed, _arc_order(arcs, nseg, contour.closed), runs, specs, run_of
     )
+
+
+def _is_spline_loop(contour: Contour) -> bool:
+    """A closed one-node contour of one quadratic run, as a TrueType all-off-curve contour is imported
+    (core.model.pens): a curve, although it has a single node."""
+    seg = contour.segments[0] if contour.segments else None
+    return contour.closed and seg is not None and seg.kind == SegmentKind.QUADRATIC and len(seg.handles) > 1
 
 
 def _chains(contour: Contour) -> list[tuple[list[int], bool]]:
@@ -191,10 +199,13 @@ def _fixed_controls(contour: Contour, f: np.ndarray, i: int, spec: ConicSpec | N
     kind = seg.kind
     if kind == SegmentKind.LINE:
         return np.array([f0, f1]), None
+    if kind == SegmentKind.CUBIC and len(seg.handles) != 2:
+        raise ValueError(f"a cubic segment needs 2 handles, has {len(seg.handles)}")
+    if kind == SegmentKind.QUADRATIC and not seg.handles:
+        raise ValueError("a quadratic segment needs at least 1 handle, has 0")
+    if kind == SegmentKind.QUADRATIC and len(seg.handles) > 1:
+        return quadratic_spline(f0, seg.handles, f1)  # TrueType run: implied on-curve points between
     if kind in (SegmentKind.CUBIC, SegmentKind.QUADRATIC):
-        need = 2 if kind == SegmentKind.CUBIC else 1
-        if len(seg.handles) != need:
-            raise ValueError(f"a {kind.value} segment needs {need} handle(s), has {len(seg.handles)}")
         return np.vstack([f0, np.asarray(seg.handles, float), f1]), None
     if kind == SegmentKind.RATIONAL_CUBIC:
         if len(seg.handles) != 2:

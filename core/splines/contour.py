@@ -32,7 +32,8 @@ def _positions(contour: Contour) -> np.ndarray:
 
 
 def build_contour(contour: Contour) -> list:
-    """One curve of core.geometry per segment, in order: Line, Bezier or RationalBezier (conics: degree 2).
+    """One curve of core.geometry per segment, in order: Line, Bezier or RationalBezier (conics: degree 2),
+    and a CurveChain of quadratics for a quadratic segment of several handles (a TrueType run).
 
     Rational cubics whose weights all come out 1 (v = w = 3) are returned as polynomial Béziers, so they
     export exactly (digest §14). Bad input (coincident nodes, impossible arcs, parameters out of range, a g2
