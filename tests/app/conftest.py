@@ -19,9 +19,10 @@ NONE = Qt.KeyboardModifier.NoModifier
 
 
 @pytest.fixture(autouse=True)
-def isolated_settings(tmp_path_factory, qapp):
+def isolated_settings(tmp_path_factory, qapp, monkeypatch):
     """QSettings (recent files, preferences) and recovery files live in a fresh folder per test."""
     folder = tmp_path_factory.mktemp("settings")
+    monkeypatch.setenv("XDG_DATA_HOME", str(folder / "data"))
     for fmt in (QSettings.Format.NativeFormat, QSettings.Format.IniFormat):
         QSettings.setPath(fmt, QSettings.Scope.UserScope, str(folder))
     application()
@@ -116,12 +117,29 @@ class UI:
 
 
 @pytest.fixture
+def every_kind() -> Font:
+    return every_kind_font()
+
+
+@pytest.fixture
 def ui(qtbot) -> UI:
     return UI(qtbot)
 
 
 @pytest.fixture
-def glyph_window(qtbot):
-    window = open_glyph_window(qtbot)
-    yield window
-    window.close()
+def glyph_window_factory(qtbot):
+    """Opens glyph windows (glyph name, optional font) and closes them after the test."""
+    opened = []
+
+    def make(name: str = "A", font: Font | None = None) -> GlyphWindow:
+        opened.append(open_glyph_window(qtbot, name, font))
+        return opened[-1]
+
+    yield make
+    for window in opened:
+        window.close()
+
+
+@pytest.fixture
+def glyph_window(glyph_window_factory):
+    return glyph_window_factory()

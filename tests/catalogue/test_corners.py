@@ -13,7 +13,7 @@ from .conftest import raster_polygon
 METHODS = sorted(DETECTORS)
 # RJ73 and RW75 have no threshold (Sarfraz §11.3.1): every local maximum of the k-cosine is a corner, so
 # the staircase of a digitized slanted edge gives false corners. They are held to axis-aligned shapes.
-AXIS_ALIGNED_ONLY = {"rj73": {"square"}, "rw75": {"square"}}
+AXIS_ALIGNED_ONLY = {name: {"square", "marching-squares square"} for name in ("rj73", "rw75")}
 NO_THRESHOLD = sorted(AXIS_ALIGNED_ONLY)
 
 
@@ -95,7 +95,7 @@ PINNED = {
     ("ms06", "semicircle"): [13, 32, 36, 45, 52, 57, 68, 72, 95],
     ("cs99", "chromosome"): [24, 38, 53],
     ("cs99", "semicircle"): [8, 32, 49, 70, 90],
-    ("rj73", "chromosome"): [0, 2, 6, 10, 11, 16, 17, 19, 24, 28, 31, 38, 42, 43, 53, 56],
+    ("rj73", "chromosome"): [0, 2, 6, 10, 16, 19, 24, 28, 31, 38, 42, 53, 56],
     # FD77 and BT87 find nothing on these small shapes at S = 1500: arms of 60-102 point curves are short
     ("fd77", "chromosome"): [],
     ("bt87", "semicircle"): [],
@@ -129,3 +129,16 @@ def test_tiny_and_degenerate_boundaries_give_valid_corners(method):
             found = detect_corners(points, method, closed=closed)
             assert np.all((found.indices >= 0) & (found.indices < len(points)))
             assert np.all(np.isfinite(found.strengths))
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_corners_do_not_depend_on_position_or_direction(method, shapes):
+    for name, (boundary, _) in shapes.items():
+        found = detect_corners(boundary, method).indices
+        moved = detect_corners(boundary + np.array([37.0, -211.0]), method).indices
+        assert moved.tolist() == found.tolist(), name
+        # reversed travel: the same corners, except that a tie between two equal points may go either way
+        back = len(boundary) - 1 - detect_corners(boundary[::-1], method).indices
+        assert len(back) == len(found), name
+        gaps = np.abs(np.sort(back) - found)
+        assert np.all(np.minimum(gaps, len(boundary) - gaps) <= 1), name

@@ -43,8 +43,14 @@ def test_everything_in_the_ufo_reaches_the_model(rich_ufo):
     assert [s.kind for s in closed.segments] == ["line", "cubic", "quadratic", "line"]
     assert closed.nodes[2].type == NodeType.SMOOTH
     assert not open_.closed and open_.nodes[0].pos == (100.5, 800.25)
-    assert (a.anchors[0].name, a.anchors[0].x, a.anchors[0].y) == ("top", 550, 1400)
+    assert (a.anchors[0].name, a.anchors[0].x, a.anchors[0].y, a.anchors[0].color) == (
+        "top",
+        550,
+        1400,
+        "0,0,1,1",
+    )
     assert (a.guidelines[0].y, a.guidelines[0].angle, a.guidelines[0].name) == (250, 0, "bar")
+    assert a.guidelines[0].color == "1,0,0,1"
     assert a.image.file_name == "sketch.png" and a.image.transform == (2, 0, 0, 2, 10, 20)
     assert a.image.color == "1,0,0,0.5"
     assert [c.base for c in font.glyphs["aacute"].components] == ["a", "o"]
@@ -284,3 +290,20 @@ def test_ufo2_opens_through_ufolib_conversion(tmp_path):
     assert font.info.family_name == "Old" and a.width == 500 and a.unicodes == [0x61]
     assert [(x.name, x.x, x.y) for x in a.anchors] == [("top", 250, 700)] and len(a.contours) == 1
     assert font.groups["public.kern1.a"] == ["a"] and font.kerning == {("public.kern1.a", "a"): -5}
+
+
+def test_other_layers_are_reported_as_not_kept(rich_ufo):
+    source = ufoLib2.Font.open(rich_ufo)
+    source.newLayer("public.background").newGlyph("a")
+    source.save(overwrite=True)
+    warnings: list[str] = []
+    read_font(rich_ufo, warnings)
+    assert warnings == [f"{rich_ufo}: layers other than the default are not kept: public.background"]
+
+
+def test_background_image_opacity_is_kept(rich_ufo, tmp_path):
+    font = read_font(rich_ufo)
+    font.glyphs["a"].image.opacity = 0.4
+    write_font(font, tmp_path / "o.ufo")
+    again = read_font(tmp_path / "o.ufo")
+    assert again.glyphs["a"].image.opacity == 0.4 and again.glyphs["a"].lib == font.glyphs["a"].lib
