@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from core.geometry import RationalBezier
+from core.geometry import CurveChain, RationalBezier
 from core.model import Contour, Glyph, Node, NodeType, Segment, SegmentKind
 
 CURVED = (SegmentKind.CUBIC, SegmentKind.QUADRATIC, SegmentKind.RATIONAL_CUBIC)
@@ -94,6 +94,13 @@ def insert_node(contour: Contour, seg_index: int, t: float, curve) -> int:
     """Put a new node on segment ``seg_index`` at parameter t of its curve; return the new node's index.
     Lines, cubics, conics and hand-set rational cubics are split exactly; a scheme-driven rational cubic
     (no handles) gets a new interpolation point and its scheme re-derives the tangents."""
+    if isinstance(curve, CurveChain):
+        # a TrueType run: its implied on-curve points become nodes (the same curve), then the piece is split
+        piece, u = curve.piece_at(t)
+        _open_run(contour, seg_index, curve)
+        if u == 0.0:
+            return seg_index + piece
+        return insert_node(contour, seg_index + piece, u, curve.curves[piece])
     seg = contour.segments[seg_index]
     x, y = (float(v) for v in np.asarray(curve.point(t)))
     if seg.kind == SegmentKind.LINE or (seg.kind == SegmentKind.RATIONAL_CUBIC and not seg.handles):
@@ -108,6 +115,17 @@ def insert_node(contour: Contour, seg_index: int, t: float, curve) -> int:
     contour.nodes.insert(seg_index + 1, Node(x, y, smooth))
     contour.segments[seg_index : seg_index + 1] = [first, second]
     return seg_index + 1
+
+
+def _open_run(contour: Contour, seg_index: int, run: CurveChain) -> None:
+    """Replace a quadratic segment of several handles by one quadratic per handle, with smooth nodes at
+    the implied on-curve points in between."""
+    pieces = run.curves
+    contour.segments[seg_index : seg_index + 1] = [
+        Segment(SegmentKind.QUADRATIC, [tuple(map(float, p.points[1]))]) for p in pieces
+    ]
+    for k, p in enumerate(pieces[:-1]):
+        contour.nodes.insert(seg_index + k + 1, Node(float(p.end[0]), float(p.end[1]), NodeType.SMOOTH))
 
 
 def merged_segment(first: Segment, second: Segment, start: Node, end: Node) -> Segment:

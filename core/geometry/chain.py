@@ -71,6 +71,11 @@ class CurveChain(BatchConverted):
         u = np.clip((arr - b[i]) / (b[i + 1] - b[i]), 0.0, 1.0)
         return i, u, scalar
 
+    def piece_at(self, t: float) -> tuple[int, float]:
+        """(index of the piece, its parameter) at the chain's parameter t."""
+        (i,), (u,), _ = self._locate(float(t))
+        return int(i), float(u)
+
     def _each(self, t, evaluate):
         """evaluate(piece index, piece parameters) gathered over the pieces the t fall on."""
         i, u, scalar = self._locate(t)
@@ -106,7 +111,7 @@ class CurveChain(BatchConverted):
         t = float(t)
         if not 0.0 < t < 1.0:
             raise ValueError(f"split parameter must be inside (0, 1), got {t}")
-        (i,), (u,), _ = self._locate(t)
+        i, u = self.piece_at(t)
         b, curves = self.breaks, self.curves
         if u == 0.0:
             left, right = curves[:i], curves[i:]
