@@ -188,6 +188,14 @@ def test_optimal_polygon_is_exact_on_a_polygon_and_keeps_open_ends():
 def test_polygon_bad_input():
     with pytest.raises(ValueError, match="vertices"):
         optimal_polygon(shape("chromosome"), 61)
+    with pytest.raises(ValueError, match="3 to 1000 points"):
+        fewest_vertices(np.zeros((1001, 2)), 1.0)
+    broken = np.array([[0, 0], [1, np.nan], [2, 0], [1, 1]])
+    with pytest.raises(ValueError, match="NaN"):
+        optimal_polygon(broken, 3)
+    for method in HEURISTICS.values():
+        with pytest.raises(ValueError, match="NaN|8-connected"):
+            method(broken)
     with pytest.raises(ValueError, match="8-connected"):
         teh_chin(np.array([[0, 0], [3, 0], [3, 3], [0, 3]]))
     with pytest.raises(ValueError, match="epsilon"):

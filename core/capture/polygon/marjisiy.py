@@ -13,6 +13,7 @@ both marked: the stronger wins, both on a tie) is applied to adjacent dominant p
 
 import numpy as np
 
+from core.capture.corners.base import as_boundary
 from core.capture.measures import line_distances
 
 SPLIT_DISTANCE = 0.95
@@ -54,7 +55,7 @@ def distance_to_neighbours(points: np.ndarray, i: int, dominant: set[int]) -> fl
 
 def marji_siy(points) -> np.ndarray:
     """Dominant point indices (ascending) of a closed curve."""
-    points = np.asarray(points, dtype=float)
+    points = as_boundary(points)
     n = len(points)
     left, right = supports(points)
     strength = np.zeros(n, dtype=int)

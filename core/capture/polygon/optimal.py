@@ -12,6 +12,8 @@ O(M N^3) in all.
 
 import numpy as np
 
+from core.capture.corners.base import as_boundary
+
 
 def unrolled(points: np.ndarray, closed: bool) -> np.ndarray:
     """The points, followed on a closed curve by a second lap and the first point again (2N + 1)."""
@@ -80,10 +82,13 @@ def backtrack(father: np.ndarray, first: int, segments: int) -> list[int]:
     return [first + v for v in reversed(vertices)]
 
 
+MAX_POINTS = 1000  # the edge tables are (2N+1)^2 and every start is tried: a reference, not a tool for huge N
+
+
 def check_points(points) -> np.ndarray:
-    points = np.asarray(points, dtype=float)
-    if points.ndim != 2 or points.shape[1] != 2 or len(points) < 3:
-        raise ValueError("an optimal polygon needs an (N, 2) boundary of at least 3 points")
+    points = as_boundary(points)
+    if not 3 <= len(points) <= MAX_POINTS:
+        raise ValueError(f"the optimal programme takes 3 to {MAX_POINTS} points, got {len(points)}")
     return points
 
 

@@ -21,6 +21,7 @@ Viterbi pass over the pairs).
 
 import numpy as np
 
+from core.capture.corners.base import as_boundary
 from core.capture.measures import line_distances, segment_distances
 from core.capture.polygon.chaincode import encode
 
@@ -147,7 +148,7 @@ def samapa(points, epsilon: float = DEFAULT_EPSILON, tighten: bool = False) -> n
     """Dominant point indices (ascending) of a closed 8-connected chain; epsilon bounds squared distances."""
     if epsilon <= 0:
         raise ValueError(f"SAMAPA needs epsilon > 0, got {epsilon}")
-    points = np.asarray(points, dtype=float)
+    points = as_boundary(points)
     n = len(points)
     bps, idps = break_points(points)
     if len(bps) == 0:

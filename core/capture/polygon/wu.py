@@ -11,6 +11,7 @@ counts on the two shapes, yet no setting of the three reproduces them (bench/ben
 
 import numpy as np
 
+from core.capture.corners.base import as_boundary
 from core.capture.corners.rj73 import k_cosines
 from core.capture.polygon.tehchin import one_curvature
 
@@ -19,7 +20,7 @@ def wu(points, k_min: int = 1, k_max: int = 2, eps: float = -1.0) -> np.ndarray:
     """Dominant point indices (ascending) of a closed 8-connected chain."""
     if not 1 <= k_min <= k_max:
         raise ValueError(f"Wu needs 1 <= k_min <= k_max, got k_min={k_min}, k_max={k_max}")
-    points = np.asarray(points, dtype=float)
+    points = as_boundary(points)
     n = len(points)
     k_max = min(k_max, (n - 1) // 2)
     k_min = min(k_min, k_max)
