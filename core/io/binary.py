@@ -95,6 +95,11 @@ def import_font(path: str | os.PathLike, warnings: list[str] | None = None) -> F
         font.info = _info(tt)
         font.kerning = _kerning(tt, messages)
         messages += [f"not imported: {what}" for tag, what in NOT_IMPORTED.items() if tag in tt]
+        other_gpos = _gpos_features(tt) - {"kern"}
+        if other_gpos:
+            messages.append(
+                f"not imported: GPOS features other than kerning ({', '.join(sorted(other_gpos))})"
+            )
     deliver_warnings([f"{path}: {m}" for m in messages], warnings)
     return font
 
@@ -262,6 +267,12 @@ def _kerning(tt: TTFont, messages: list[str]) -> dict[tuple[str, str], float]:
     if skipped:
         messages.append("not imported: GPOS pair adjustments other than horizontal advance")
     return {pair: value for pair, value in total.items() if value}
+
+
+def _gpos_features(tt: TTFont) -> set[str]:
+    if "GPOS" not in tt or not tt["GPOS"].table.FeatureList:
+        return set()
+    return {record.FeatureTag for record in tt["GPOS"].table.FeatureList.FeatureRecord}
 
 
 def _gpos_kern_lookups(tt: TTFont) -> list[Any] | None:

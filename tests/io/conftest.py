@@ -117,11 +117,18 @@ def texgyre_cff() -> Path:
 
 
 @pytest.fixture(scope="session")
-def dejavu_font(dejavu):
-    """DejaVu Sans imported once for the session; tests that change it work on a copy."""
+def dejavu_import(dejavu):
+    """DejaVu Sans imported once for the session, with the import's warnings; tests that change the font
+    work on a copy."""
     from core.io.binary import import_font
 
-    return import_font(dejavu, [])
+    warnings: list[str] = []
+    return import_font(dejavu, warnings), warnings
+
+
+@pytest.fixture(scope="session")
+def dejavu_font(dejavu_import):
+    return dejavu_import[0]
 
 
 @pytest.fixture(scope="session")

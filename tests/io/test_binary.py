@@ -4,7 +4,6 @@ from fontTools.ttLib import TTFont
 
 from core.errors import GlyphsmithError
 from core.io import open_font
-from core.io.binary import import_font
 from core.model.pens import draw_glyph
 
 
@@ -61,10 +60,10 @@ def test_smooth_nodes_are_recognised_in_imported_outlines(heros_font):
     assert sum(n.type == "smooth" for n in nodes) >= 6
 
 
-def test_what_is_not_imported_is_reported(texgyre_cff):
-    warnings: list[str] = []
-    import_font(texgyre_cff, warnings)
+def test_what_is_not_imported_is_reported(dejavu_import):
+    _, warnings = dejavu_import
     assert any("GSUB" in w for w in warnings)
+    assert any("GPOS features other than kerning (mark, mkmk)" in w for w in warnings)
 
 
 def test_missing_font(tmp_path):
