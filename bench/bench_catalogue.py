@@ -218,6 +218,16 @@ run on that boundary. *common*: dominant points both choose.
     print()
 
 
+def sampled(vertices, spacing=1.0):
+    """Points every ~spacing along the polygon's edges (sub-pixel floats)."""
+    v = np.asarray(vertices, float)
+    edges = []
+    for a, b in zip(v, np.roll(v, -1, axis=0), strict=True):
+        n = int(np.ceil(np.hypot(*(b - a)) / spacing))
+        edges.append(a + (np.arange(n) / n)[:, None] * (b - a))
+    return np.vstack(edges)
+
+
 def raster(vertices, size=220):
     img = np.zeros((size, size), np.uint8)
     cv2.fillPoly(img, [np.round(np.asarray(vertices)).astype(np.int32)], 255)
@@ -267,6 +277,51 @@ the median time (ms) on the 480-point square.
     print()
 
 
+def triangle(theta: float, side: float = 120.0, apex=(150.0, 40.0)) -> np.ndarray:
+    """An isosceles triangle with the given apex angle (degrees); its other corners are sharper than 75."""
+    h = np.radians(theta) / 2
+    return np.array(
+        [
+            apex,
+            (apex[0] + side * np.sin(h), apex[1] + side * np.cos(h)),
+            (apex[0] - side * np.sin(h), apex[1] + side * np.cos(h)),
+        ]
+    )
+
+
+def apex_cell(boundary, vertices, method) -> str:
+    found = boundary[detect_corners(boundary, method).indices]
+    if not len(found):
+        return "no"
+    gaps = found[:, None, :] - vertices[None, :, :]
+    near = np.hypot(gaps[..., 0], gaps[..., 1]) <= 2.0
+    false = int((~near.any(axis=1)).sum())
+    return ("yes" if near[:, 0].any() else "no") + (f" +{false}" if false else "")
+
+
+def corner_angles() -> None:
+    angles = [30, 60, 90, 120, 135, 150, 160, 170]
+    print(
+        """\
+### Widest corner each detector sees (book defaults)
+
+Isosceles triangles (equal sides 120 px) by apex angle: is the apex found (within 2 px), rasterized /
+sampled sub-pixel every 1 px, and +n false corners (away from all three vertices). The defaults fix how
+obtuse a corner may be: SAM06's D = 2.6 px and MS06's rectangles stop near 135 degrees, CS99 at its
+alpha_max = 150; RJ73 and RW75 have no limit but answer the staircase of digitized edges too.
+"""
+    )
+    print("| detector | " + " | ".join(f"{a} deg" for a in angles) + " |")
+    print("|---|" + "---|" * len(angles))
+    for method in DETECTORS:
+        cells = []
+        for theta in angles:
+            v = triangle(theta)
+            cells.append(f"{apex_cell(raster(v, 300), v, method)} / {apex_cell(sampled(v), v, method)}")
+        print(f"| {method} | " + " | ".join(cells) + " |")
+    print()
+
+
 def median_ms(run, repeat=15) -> float:
     times = []
     for _ in range(repeat):
@@ -306,6 +361,7 @@ def main() -> None:
     tables_12_4_and_12_6()
     opencv_comparison()
     corner_tables()
+    corner_angles()
     timings()
 
 

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 
-def _raster(draw, size=220) -> np.ndarray:
+def _raster(draw, size=300) -> np.ndarray:
     img = np.zeros((size, size), np.uint8)
     draw(img)
     contours, _ = cv2.findContours(img, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
@@ -30,6 +30,14 @@ def sampled_polygon(vertices, spacing=1.0) -> np.ndarray:
         n = int(np.ceil(np.hypot(*(b - a)) / spacing))
         out.append(a + (np.arange(n) / n)[:, None] * (b - a))
     return np.vstack(out)
+
+
+def isosceles(theta: float, side: float = 120.0, apex=(150.0, 40.0)) -> np.ndarray:
+    """Vertices of a triangle with apex angle theta (degrees) at the first vertex."""
+    h = np.radians(theta) / 2
+    a = np.asarray(apex)
+    right, left = a + side * np.array([np.sin(h), np.cos(h)]), a + side * np.array([-np.sin(h), np.cos(h)])
+    return np.array([a, right, left])
 
 
 def rotated_square(angle_deg, centre=(110.3, 109.6), half_diagonal=75.0) -> np.ndarray:

@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 from core.capture.corners import DETECTORS, detect_corners
 from core.capture.polygon.chaincode import shape
 
-from .conftest import raster_polygon
+from .conftest import isosceles, raster_polygon, sampled_polygon
 
 METHODS = sorted(DETECTORS)
 # RJ73 and RW75 have no threshold (Sarfraz §11.3.1): every local maximum of the k-cosine is a corner, so
@@ -142,3 +142,20 @@ def test_corners_do_not_depend_on_position_or_direction(method, shapes):
         assert len(back) == len(found), name
         gaps = np.abs(np.sort(back) - found)
         assert np.all(np.minimum(gaps, len(boundary) - gaps) <= 1), name
+
+
+# The widest apex the book's defaults accept: SAM06's D and MS06's rectangles near 135 degrees, CS99 its
+# alpha_max = 150 (bench/README.md, "Widest corner each detector sees").
+WIDEST = {"sam06": 135, "ms06": 135, "cs99": 150}
+
+
+@pytest.mark.parametrize("method", sorted(WIDEST))
+def test_corners_up_to_the_widest_angle_the_defaults_accept(method):
+    for theta in (30, 60, 90, 120, 135, 150, 160):
+        if WIDEST[method] < theta < 160:
+            continue  # between the limit and 160 a detector may go either way (MS06 does on sub-pixel points)
+        vertices = isosceles(theta)
+        for boundary in (raster_polygon(vertices), sampled_polygon(vertices)):
+            found = corner_points(boundary, method)
+            expected = vertices if theta <= WIDEST[method] else vertices[1:]
+            assert_matches(found, expected, tolerance=2.0)
