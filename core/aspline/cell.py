@@ -93,8 +93,11 @@ class Cell:
 
     @cached_property
     def M(self) -> np.ndarray:
-        """Inverse of A: (u, v) = M (xy - p1), and (3.2) (alpha, beta) = M r."""
-        return np.linalg.inv(self.A)
+        """Inverse of A: (u, v) = M (xy - p1), and (3.2) (alpha, beta) = M r (DegenerateEdge if flat)."""
+        a = self.A
+        if not abs(np.linalg.det(a)) > 1e-12 * np.linalg.norm(a[:, 0]) * np.linalg.norm(a[:, 1]):
+            raise DegenerateEdge("the cell is flat: its sides are parallel")
+        return np.linalg.inv(a)
 
     def corners(self) -> np.ndarray:
         """p1, p3, p4, p2 in order round the cell, shape (4, 2)."""

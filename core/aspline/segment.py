@@ -129,3 +129,19 @@ def make_segment(
         size = float(np.hypot(*edge.chord)) / 4
     value = families.default_value(family, edge, size)
     return segment_of(families.build(family, edge, value, size if family.size else None))
+
+
+def scaled_params(params: dict[str, float], scale: float, mirrored: bool) -> dict[str, float]:
+    """An A-spline segment's params after a similarity (uniform ``scale``, reflected if ``mirrored``)
+    of its nodes and handles: the nets live in cell coordinates and do not change, the cell sizes scale,
+    and the curvatures scale by 1/scale and change sign under a reflection."""
+    if not scale > 0:
+        raise ValueError(f"scale must be positive, got {scale}")
+    out = dict(params)
+    for key in ("eps", "height"):
+        if key in out:
+            out[key] = out[key] * scale
+    for key in ("k0", "k1"):
+        if key in out:
+            out[key] = out[key] / scale * (-1.0 if mirrored else 1.0)
+    return out

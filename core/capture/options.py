@@ -4,6 +4,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+# Stage 5 fitters: lines, cubics and conic arcs (core.capture.fit), or a regular algebraic spline with G1 or
+# G2 joins (Bajaj-Xu; core.capture.aspline_fit).
+FITTERS = ("default", "aspline-g1", "aspline-g2")
+
 
 @dataclass(frozen=True, slots=True)
 class CaptureOptions:
@@ -29,6 +33,7 @@ class CaptureOptions:
     corner_method: str = "twoscale"
     corner_angle: float = 35.0  # degrees of turn that make a corner
     # fitting
+    fitter: str = "default"  # one of FITTERS
     max_newton_rounds: int = 4
     conics: bool = True  # circular/conic arcs where they beat cubics (a disc becomes four arcs)
     min_line_length: float = 3.0  # straight runs shorter than this are left to the curve fitter

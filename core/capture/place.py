@@ -9,7 +9,7 @@ Flipping y keeps each contour's direction as drawn, so outer contours stay count
 from __future__ import annotations
 
 from core.capture.options import CaptureOptions
-from core.model import Contour, Node, Segment
+from core.model import Contour, Node, Segment, SegmentKind
 
 
 def ink_box(contours: list[Contour]) -> tuple[float, float, float, float] | None:
@@ -22,6 +22,15 @@ def ink_box(contours: list[Contour]) -> tuple[float, float, float, float] | None
     if not xs:
         return None
     return min(xs), min(ys), max(xs), max(ys)
+
+
+def _params(segment: Segment, scale: float) -> dict[str, float]:
+    """Shape parameters in font units: A-spline cell sizes and curvatures follow the scale and the y flip."""
+    if segment.kind is SegmentKind.ASPLINE:
+        from core.aspline.segment import scaled_params
+
+        return scaled_params(segment.params, scale, mirrored=True)
+    return dict(segment.params)
 
 
 def place_contours(
@@ -45,7 +54,7 @@ def place_contours(
     out = []
     for c in contours:
         nodes = [Node(*tx(n.x, n.y), n.type) for n in c.nodes]
-        segs = [Segment(s.kind, [tx(*h) for h in s.handles], dict(s.params)) for s in c.segments]
+        segs = [Segment(s.kind, [tx(*h) for h in s.handles], _params(s, scale)) for s in c.segments]
         out.append(Contour(nodes, segs, c.closed, dict(c.params)))
     width = (x1 - x0) * scale + 2 * options.side_bearing
     return out, width

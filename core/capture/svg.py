@@ -8,6 +8,7 @@ the quarter-circle's usual 0.5523 and within 3e-4 of the radius for arcs up to 9
 from __future__ import annotations
 
 from core.model import Contour, SegmentKind
+from core.model.pens import spline_cubics
 
 
 def conic_as_cubic(p0, apex, p2, w: float) -> tuple[tuple[float, float], tuple[float, float]]:
@@ -30,6 +31,8 @@ def path_data(contours: list[Contour]) -> str:
             continue
         n = len(c.nodes)
         first = c.nodes[0]
+        cubic_kinds = (SegmentKind.ASPLINE, SegmentKind.RATIONAL_CUBIC)
+        cubics = spline_cubics(c) if any(s.kind in cubic_kinds for s in c.segments) else {}
         d = [f"M{_num(first.x)} {_num(first.y)}"]
         for i, seg in enumerate(c.segments):
             a, b = c.nodes[i], c.nodes[(i + 1) % n]
@@ -45,6 +48,10 @@ def path_data(contours: list[Contour]) -> str:
             elif seg.kind == SegmentKind.CONIC:
                 h1, h2 = conic_as_cubic(a.pos, seg.handles[0], b.pos, float(seg.params.get("weight", 1.0)))
                 d.append(f"C{_num(h1[0])} {_num(h1[1])} {_num(h2[0])} {_num(h2[1])} {end}")
+            elif i in cubics:  # a kind SVG has no form for (A-spline, rational cubic): its cubics
+                for q in cubics[i]:
+                    (x1, y1), (x2, y2), (x3, y3) = q[1], q[2], q[3]
+                    d.append(f"C{_num(x1)} {_num(y1)} {_num(x2)} {_num(y2)} {_num(x3)} {_num(y3)}")
             else:
                 raise ValueError(f"the SVG writer has no form for a {seg.kind} segment")
         d.append("Z")

@@ -14,7 +14,7 @@ from core.capture.corners import detect_corners
 from core.capture.corners.twoscale import twoscale
 from core.capture.fit import FitSettings, Piece, fit_boundary
 from core.capture.load import load_image
-from core.capture.options import DEFAULT_OPTIONS, CaptureOptions
+from core.capture.options import DEFAULT_OPTIONS, FITTERS, CaptureOptions
 from core.capture.place import place_contours
 from core.capture.structure import clean_pieces, pieces_to_contour
 from core.model import Contour, Glyph
@@ -56,6 +56,19 @@ def detect(points: np.ndarray, settings: FitSettings, options: CaptureOptions) -
     return detect_corners(points, method=options.corner_method).indices
 
 
+def fit(
+    points: np.ndarray, corners: np.ndarray, settings: FitSettings, options: CaptureOptions
+) -> list[Piece]:
+    """Stage 5 with the fitter the options name."""
+    if options.fitter == "default":
+        return fit_boundary(points, corners, settings, 0.8 * options.corner_angle)
+    if options.fitter in FITTERS:
+        from core.capture.aspline_fit import fit_boundary_aspline
+
+        return fit_boundary_aspline(points, corners, settings, continuity=int(options.fitter[-1]))
+    raise ValueError(f"unknown fitter {options.fitter!r}; choose from {', '.join(FITTERS)}")
+
+
 def trace_pieces(
     source, options: CaptureOptions = DEFAULT_OPTIONS
 ) -> tuple[list[list[Piece]], tuple[int, int]]:
@@ -69,7 +82,7 @@ def trace_pieces(
     out = []
     for b in boundaries:
         corners = detect(b.points, settings, options)
-        pieces = clean_pieces(fit_boundary(b.points, corners, settings, 0.8 * options.corner_angle))
+        pieces = clean_pieces(fit(b.points, corners, settings, options))
         if len(pieces) >= 2 or (pieces and pieces[0].kind != "line"):
             out.append(pieces)
     return out, (dark.shape[1], dark.shape[0])

@@ -12,6 +12,7 @@ import sys
 import tempfile
 from pathlib import Path
 
+from core.capture.options import FITTERS
 from core.errors import GlyphsmithError
 
 HELP = "trace bitmap images (PNG, JPEG, BMP, TIFF, WebP) into glyph outlines"
@@ -30,6 +31,12 @@ def add_arguments(parser) -> None:
         "--tolerance", type=float, help="max fitting error in pixels (default: from the image)"
     )
     parser.add_argument("--corners", default=None, help="corner detector (default: twoscale)")
+    parser.add_argument(
+        "--fitter",
+        choices=FITTERS,
+        default="default",
+        help="curve fitter: lines/cubics/conics (default) or A-splines with G1 or G2 joins",
+    )
     parser.add_argument("--threshold", choices=("auto", "otsu", "adaptive"), default="auto")
     parser.add_argument("--em-px", type=float, help="pixels per em (default: the ink box sets the size)")
     parser.add_argument("--baseline-px", type=float, help="image row of the baseline (with --em-px)")
@@ -77,6 +84,7 @@ def _options(args):
         kw["tolerance"] = args.tolerance
     if args.corners:
         kw["corner_method"] = args.corners
+    kw["fitter"] = args.fitter
     if args.em_px is not None:
         kw["em_px"] = args.em_px
     if args.baseline_px is not None:

@@ -1,5 +1,8 @@
 """Conversion of any curve to polynomial cubics (CFF) or quadratics (TrueType) for export.
 
+Curves without a Bernstein form (core.aspline's implicit arcs) convert themselves through the protocol's
+``to_cubics`` / ``to_quadratics``.
+
 Exact where the kind allows it (degree elevation, Farin (5.1)); cubic -> quadratic through fontTools'
 cu2qu; everything else (conics, rational cubics, higher degrees) by the fitter in ``fit``. The error
 returned with each conversion is the geometric distance measured by ``fit.Pieces.measure``.
@@ -40,7 +43,11 @@ def _convert(curves: Sequence, max_error: float, degree: int, cubic_route=None) 
     (when given), the fitter for everything else; batched by degree."""
     tol = check_tolerance(max_error)
     results: list = [None] * len(curves)
-    for n, idx, ctrl, rational in _groups(curves):
+    bernstein_form = [i for i, c in enumerate(curves) if hasattr(c, "homogeneous")]
+    for i in sorted(set(range(len(curves))) - set(bernstein_form)):  # other kinds (A-spline arcs)
+        results[i] = curves[i].to_cubics(tol) if degree == 3 else curves[i].to_quadratics(tol)
+    for n, local, ctrl, rational in _groups([curves[i] for i in bernstein_form]):
+        idx = np.array(bernstein_form)[local]
         if n <= degree:
             exact = ~rational
             raised = bernstein.elevation_matrix(n, degree) @ (ctrl[exact, :, :2] / ctrl[exact, :, 2:])
