@@ -2,7 +2,8 @@
 
 Glyphs A-Z a-z 0-9 of DejaVu Sans rendered by FreeType (binary, unhinted, 8 px margin, as the trace
 benchmark renders them), traced in one process. Prints the median over glyphs of the whole pipeline and
-of each stage (load from an array, binarize, boundary, corners, fit + structure, SVG text).
+of each stage (load from an array, binarize, boundary, corners, fit + structure, SVG text), in CPU time of
+this process (the machine may be shared; wall time is printed beside it).
 """
 
 from __future__ import annotations
@@ -52,27 +53,29 @@ def render_glyphs(ppem: int) -> list[np.ndarray]:
 
 
 def trace_timed(image: np.ndarray, times: dict[str, list[float]]) -> None:
-    marks = [time.perf_counter()]
+    wall = time.perf_counter()
+    marks = [time.process_time()]
     dark = load_image(image)
-    marks.append(time.perf_counter())
+    marks.append(time.process_time())
     binary = binarize(dark)
-    marks.append(time.perf_counter())
+    marks.append(time.process_time())
     boundaries = trace_boundaries(binary.field)
-    marks.append(time.perf_counter())
+    marks.append(time.process_time())
     settings = settings_for(boundaries, binary.graded, DEFAULT_OPTIONS)
     corners = [detect(b.points, settings, DEFAULT_OPTIONS) for b in boundaries]
-    marks.append(time.perf_counter())
+    marks.append(time.process_time())
     turn = 0.8 * DEFAULT_OPTIONS.corner_angle
     contours = [
         pieces_to_contour(clean_pieces(fit_boundary(b.points, c, settings, turn)))
         for b, c in zip(boundaries, corners, strict=True)
     ]
-    marks.append(time.perf_counter())
+    marks.append(time.process_time())
     contours_to_svg(contours, (image.shape[1], image.shape[0]))
-    marks.append(time.perf_counter())
+    marks.append(time.process_time())
     for name, a, b in zip(STAGES, marks[:-1], marks[1:], strict=True):
         times[name].append(1000 * (b - a))
     times["total"].append(1000 * (marks[-1] - marks[0]))
+    times["wall"].append(1000 * (time.perf_counter() - wall))
 
 
 STAGES = ["load", "binarize", "boundary", "corners", "fit", "svg"]
@@ -80,13 +83,16 @@ STAGES = ["load", "binarize", "boundary", "corners", "fit", "svg"]
 
 def main() -> int:
     images = render_glyphs(PPEM)
-    times: dict[str, list[float]] = {k: [] for k in [*STAGES, "total"]}
+    times: dict[str, list[float]] = {k: [] for k in [*STAGES, "total", "wall"]}
     for img in images:  # warm-up pass, then the measured one
         trace_timed(img, {k: [] for k in times})
     for img in images:
         trace_timed(img, times)
     print(f"trace speed, DejaVu Sans A-Za-z0-9 at {PPEM} ppem, {len(images)} glyphs, binary render")
-    print(f"  median {np.median(times['total']):.2f} ms/glyph (mean {np.mean(times['total']):.2f})")
+    total, wall = np.median(times["total"]), np.median(times["wall"])
+    print(
+        f"  median {total:.2f} CPU ms/glyph (mean {np.mean(times['total']):.2f}; wall median {wall:.2f} ms)"
+    )
     for name in STAGES:
         share = 100 * sum(times[name]) / sum(times["total"])
         print(f"  {name:9s} median {np.median(times[name]):7.2f} ms   {share:5.1f}% of the time")

@@ -52,7 +52,9 @@ def settings_for(boundaries: list[Boundary], graded: bool, options: CaptureOptio
 def detect(points: np.ndarray, settings: FitSettings, options: CaptureOptions) -> np.ndarray:
     """Corner indices of one boundary by the chosen detector (twoscale gets the feature scale and angle)."""
     if options.corner_method == "twoscale":
-        return twoscale(points, scale=settings.scale, angle=options.corner_angle).indices
+        return twoscale(
+            points, scale=settings.scale, angle=options.corner_angle, tolerance=settings.tolerance
+        ).indices
     return detect_corners(points, method=options.corner_method).indices
 
 

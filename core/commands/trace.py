@@ -85,8 +85,6 @@ def _options(args):
 
 
 def run(args) -> int:
-    from core.capture.glif import glyph_to_glif
-    from core.capture.names import glyph_identity
     from core.capture.svg import contours_to_svg
     from core.capture.trace import trace_contours, trace_image
 
@@ -104,6 +102,9 @@ def run(args) -> int:
                     raise GlyphsmithError("no ink found")
                 write_atomic(out_dir / f"{path.stem}.svg", contours_to_svg(contours, size))
             else:
+                from core.capture.glif import glyph_to_glif  # fontTools only when GLIF or UFO is asked for
+                from core.capture.names import glyph_identity
+
                 name, code = glyph_identity(path.stem)
                 glyph = trace_image(path, options, name=name)
                 if not glyph.contours:

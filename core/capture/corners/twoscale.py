@@ -40,8 +40,43 @@ def corner_strength(points: np.ndarray, scale: float) -> np.ndarray:
     return np.degrees(np.where(phi * t1 > 0, np.minimum(np.abs(phi), np.abs(t1)), 0.0))
 
 
-def twoscale(points, closed: bool = True, scale: float = 2.5, angle: float = 35.0) -> Corners:
-    """Corners (strength = degrees of turn) of a closed sub-pixel boundary; arm length ``scale`` in px."""
+def _line_rms(pts: np.ndarray) -> float:
+    c = pts - pts.mean(axis=0)
+    return float(np.sqrt(np.linalg.eigvalsh(c.T @ c)[0] / len(pts)))
+
+
+def smooth_explains(
+    points: np.ndarray, s: np.ndarray, total: float, i: int, reach: float, tol: float
+) -> bool:
+    """Does one smooth arc (x and y quadratic in arc length) explain the points within reach of i as well as
+    two straight arms meeting at i do?
+
+    Pixel steps on a tight curve read as a sharp turn at small scale, but a parabola fits them no worse than
+    two lines; a real corner's two straight arms fit two lines much better than one parabola.
+    """
+    d = s - s[i]
+    d = (d + 0.5 * total) % total - 0.5 * total
+    near = np.abs(d) <= reach
+    before, after = near & (d <= 0), near & (d >= 0)
+    if before.sum() < 3 or after.sum() < 3:
+        return False
+    u = d[near] / reach
+    v = np.column_stack([np.ones_like(u), u, u * u])
+    coef, *_ = np.linalg.lstsq(v, points[near], rcond=None)
+    smooth = float(np.sqrt(((v @ coef - points[near]) ** 2).sum(axis=1).mean()))
+    nb, na = before.sum(), after.sum()
+    corner = np.sqrt((nb * _line_rms(points[before]) ** 2 + na * _line_rms(points[after]) ** 2) / (nb + na))
+    return smooth <= max(0.35 * tol, 1.25 * corner)
+
+
+def twoscale(
+    points, closed: bool = True, scale: float = 2.5, angle: float = 35.0, tolerance: float = 0.0
+) -> Corners:
+    """Corners (strength = degrees of turn) of a closed sub-pixel boundary; arm length ``scale`` in px.
+
+    With a ``tolerance`` (the boundary's noise, px), a candidate that one smooth arc over +-2 scale explains
+    within it is dropped.
+    """
     pts = np.asarray(points, float)
     n = len(pts)
     if n < 5 or not closed:
@@ -55,6 +90,8 @@ def twoscale(points, closed: bool = True, scale: float = 2.5, angle: float = 35.
         if strength[i] < angle:
             break
         if blocked[i]:
+            continue
+        if tolerance > 0 and smooth_explains(pts, s, total, int(i), 2.0 * scale, tolerance):
             continue
         taken.append(int(i))
         d = np.abs(s - s[i])
