@@ -114,3 +114,25 @@ def texgyre_cff() -> Path:
         if (folder / "texgyreheros-regular.otf").exists():
             return folder / "texgyreheros-regular.otf"
     pytest.skip("texgyreheros-regular.otf missing (Debian package fonts-texgyre)")
+
+
+@pytest.fixture(scope="session")
+def dejavu_import(dejavu):
+    """DejaVu Sans imported once for the session, with the import's warnings; tests that change the font
+    work on a copy."""
+    from core.io.binary import import_font
+
+    warnings: list[str] = []
+    return import_font(dejavu, warnings), warnings
+
+
+@pytest.fixture(scope="session")
+def dejavu_font(dejavu_import):
+    return dejavu_import[0]
+
+
+@pytest.fixture(scope="session")
+def heros_font(texgyre_cff):
+    from core.io.binary import import_font
+
+    return import_font(texgyre_cff, [])
