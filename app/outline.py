@@ -1,45 +1,72 @@
-"""Glyph outlines as QPainterPaths for the font grid and previews, cached per glyph.
+"""Glyph outlines as QPainterPaths for the font grid, previews and components, cached per glyph.
 
-The model draws itself into fontTools' QtPen (core.model.pens.draw_glyph); components resolve through
-the font, so a composite shows its base glyphs. A glyph's path is dropped when it changes, and so are
-the paths of composites, which may use it.
+Each contour's curves come from the spline engine (core.splines.build_contour). Lines, quadratics and
+cubics are drawn exactly; conics and rational cubics as polylines within ``TOLERANCE`` font units
+(core.geometry's flatten, batched), which at overview sizes is far below a pixel and much cheaper than
+fitting export cubics. Components resolve through the font, so a composite shows its base glyphs. A
+glyph's path is dropped when it changes, and so are the paths of composites, which may use it.
 """
 
 from __future__ import annotations
 
-from fontTools.pens.qtPen import QtPen
-from PyQt6.QtGui import QPainterPath
+from PyQt6.QtCore import Qt
+from PyQt6.QtGui import QPainterPath, QTransform
 
 from app.document import FontDocument
+from core.geometry import flatten_curves
+from core.geometry.chain import pieces_of
 from core.model import Font
-from core.model.pens import draw_glyph
+from core.splines import build_contour
+
+TOLERANCE = 0.1  # font units
+MAX_COMPONENT_DEPTH = 8
 
 
-class _DrawableGlyphs:
-    """The font's glyphs as a fontTools glyph set (name -> object with draw(pen)), for components."""
+def curves_path(path: QPainterPath, curves: list, closed: bool) -> None:
+    """Append one contour's curves to ``path``."""
+    curves = [piece for curve in curves for piece in pieces_of(curve)]  # TrueType runs: their pieces
+    if not curves:
+        return
+    rational = [i for i, c in enumerate(curves) if not (c.is_polynomial and c.degree <= 3)]
+    polylines = dict(zip(rational, flatten_curves([curves[i] for i in rational], TOLERANCE), strict=True))
+    start = curves[0].start
+    path.moveTo(float(start[0]), float(start[1]))
+    for i, curve in enumerate(curves):
+        if i in polylines:
+            for x, y in polylines[i][1:]:
+                path.lineTo(x, y)
+            continue
+        c = curve.points
+        if len(c) == 2:
+            path.lineTo(c[1][0], c[1][1])
+        elif len(c) == 3:
+            path.quadTo(c[1][0], c[1][1], c[2][0], c[2][1])
+        else:
+            path.cubicTo(c[1][0], c[1][1], c[2][0], c[2][1], c[3][0], c[3][1])
+    if closed:
+        path.closeSubpath()
 
-    class _Drawable:
-        def __init__(self, glyph) -> None:
-            self.glyph = glyph
 
-        def draw(self, pen) -> None:
-            draw_glyph(self.glyph, pen)
-
-    def __init__(self, font: Font) -> None:
-        self.font = font
-
-    def __getitem__(self, name: str):
-        return self._Drawable(self.font.glyphs[name])
-
-    def __contains__(self, name: str) -> bool:
-        return name in self.font.glyphs
-
-
-def glyph_path(font: Font, name: str) -> QPainterPath:
-    """The filled outline of a glyph, components included (a missing base glyph is skipped)."""
-    pen = QtPen(_DrawableGlyphs(font), QPainterPath())
-    draw_glyph(font.glyphs[name], pen)
-    return pen.path
+def glyph_path(font: Font, name: str, depth: int = 0) -> QPainterPath:
+    """The filled outline of a glyph, components included (missing or cyclic bases are skipped; a contour
+    the spline engine rejects is left out)."""
+    glyph = font.glyphs[name]
+    path = QPainterPath()
+    path.setFillRule(Qt.FillRule.WindingFill)
+    for contour in glyph.contours:
+        if len(contour.nodes) < 2:
+            continue
+        try:
+            curves = build_contour(contour)
+        except ValueError:
+            continue
+        curves_path(path, curves, contour.closed)
+    if depth < MAX_COMPONENT_DEPTH:
+        for component in glyph.components:
+            if component.base in font.glyphs and component.base != name:
+                a, b, c, d, e, f = component.transform
+                path.addPath(QTransform(a, b, c, d, e, f).map(glyph_path(font, component.base, depth + 1)))
+    return path
 
 
 class OutlineCache:

@@ -17,12 +17,13 @@ from PyQt6.QtCore import QPointF, QRectF, Qt, pyqtSignal
 from PyQt6.QtGui import QColor, QImage, QPainter, QPainterPath, QPen, QTransform
 from PyQt6.QtWidgets import QWidget
 
+from app.canvas.markers import HANDLE_COLOR, NODE_FILL, SHAPE_COLOR, draw_markers, marker
 from app.canvas.scene import GlyphScene
 from app.canvas.selection import Selection
-from app.canvas.shape_handles import ShapeHandle, shape_handles
+from app.canvas.shape_handles import ShapeHandle
 from app.commands import GlyphEdit, assign_glyph
 from app.document import FontDocument
-from core.model import Glyph, NodeType, SegmentKind
+from core.model import Glyph, SegmentKind
 
 HIT_PIXELS = 6.0
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".gif", ".tif", ".tiff", ".webp")
@@ -32,10 +33,6 @@ COMB_PIXELS = 60.0  # length of the longest comb tooth on screen
 
 OUTLINE = QColor(30, 30, 30)
 FILL = QColor(0, 0, 0, 28)
-SELECTED = QColor(230, 80, 20)
-NODE_FILL = QColor(40, 110, 220)
-HANDLE_COLOR = QColor(120, 120, 120)
-SHAPE_COLOR = QColor(150, 40, 170)
 METRIC_COLOR = QColor(60, 140, 200, 160)
 GRID_COLOR = QColor(0, 0, 0, 18)
 COMB_COLOR = QColor(220, 60, 120, 150)
@@ -164,6 +161,7 @@ class GlyphCanvas(QWidget):
         self._drag_before = self.glyph.copy()
 
     def end_drag(self, text: str) -> None:
+        self.scene.refine()
         before, self._drag_before = self._drag_before, None
         if before is not None:
             self._push_if_changed(before, text, live=True)
@@ -184,7 +182,7 @@ class GlyphCanvas(QWidget):
         """Nodes moved during a drag (``changed``: {contour: nodes}) or handles and shape parameters
         changed (``rebuilt``: contours): refit only the affected segments and repaint."""
         for ci in rebuilt:
-            self.scene.rebuild_contour(ci)
+            self.scene.rebuild_contour(ci, live=True)
         self.scene.update({ci: nodes for ci, nodes in changed.items() if ci not in rebuilt})
         self.geometryChanged.emit()
         self.update()
@@ -223,7 +221,7 @@ class GlyphCanvas(QWidget):
         return best
 
     def shape_handles(self) -> list[ShapeHandle]:
-        return shape_handles(self.glyph.contours, self.scene.curve)
+        return self.scene.shape_handles()
 
     def shape_handle_at(self, x: float, y: float) -> ShapeHandle | None:
         best, limit = None, self.hit_distance()
@@ -454,8 +452,8 @@ class GlyphCanvas(QWidget):
         curvature plots, Sarfraz Figs 5.3, 5.9), computed from the exact curves, not the drawn cubics."""
         t = np.linspace(0.0, 1.0, COMB_SAMPLES)
         samples = []
-        for sc in self.scene.splines:
-            for curve in sc.curves:
+        for curves in self.scene.curves:
+            for curve in curves:
                 points = np.asarray(curve.point(t), float)
                 tangents = np.asarray(curve.derivative(t), float)
                 kappa = np.nan_to_num(np.asarray(curve.curvature(t), float))
@@ -482,68 +480,49 @@ class GlyphCanvas(QWidget):
             painter.drawPath(hull)
         painter.restore()
 
+    def _screen_points(self, points):
+        ox, oy, s = self.origin.x(), self.origin.y(), self.scale
+        return [(ox + x * s, oy - y * s) for x, y in points]
+
     def _paint_handles(self, painter: QPainter) -> None:
         lines = QPainterPath()
-        knobs = QPainterPath()
-        selected = QPainterPath()
-        r = 3.0
+        plain, chosen = [], []
         for ci, contour in enumerate(self.glyph.contours):
             for si, seg in enumerate(contour.segments):
                 if not seg.handles:
                     continue
                 start, end = contour.segment_ends(si)
-                points = [self.to_screen(*start.pos)] + [self.to_screen(*h) for h in seg.handles]
-                points.append(self.to_screen(*end.pos))
+                points = self._screen_points([start.pos, *seg.handles, end.pos])
                 if seg.kind in (SegmentKind.CONIC, SegmentKind.QUADRATIC):
-                    lines.moveTo(points[0])
+                    lines.moveTo(*points[0])
                     for p in points[1:]:
-                        lines.lineTo(p)
+                        lines.lineTo(*p)
                 else:
-                    lines.moveTo(points[0])
-                    lines.lineTo(points[1])
-                    lines.moveTo(points[-1])
-                    lines.lineTo(points[-2])
+                    lines.moveTo(*points[0])
+                    lines.lineTo(*points[1])
+                    lines.moveTo(*points[-1])
+                    lines.lineTo(*points[-2])
                 for hi, p in enumerate(points[1:-1]):
-                    (selected if (ci, si, hi) in self.selection.handles else knobs).addEllipse(p, r, r)
+                    (chosen if (ci, si, hi) in self.selection.handles else plain).append(p)
         painter.setPen(QPen(HANDLE_COLOR, 1))
         painter.setBrush(Qt.BrushStyle.NoBrush)
         painter.drawPath(lines)
-        painter.setBrush(QColor(255, 255, 255))
-        painter.drawPath(knobs)
-        painter.setBrush(SELECTED)
-        painter.drawPath(selected)
+        ratio = self.devicePixelRatioF()
+        draw_markers(painter, marker("handle", False, ratio), plain)
+        draw_markers(painter, marker("handle", True, ratio), chosen)
 
     def _paint_nodes(self, painter: QPainter) -> None:
-        plain = QPainterPath()
-        chosen = QPainterPath()
-        r = 4.0
+        groups: dict[tuple[str, bool], list] = {}
+        selected = self.selection.nodes
         for ci, contour in enumerate(self.glyph.contours):
-            for ni, node in enumerate(contour.nodes):
-                p = self.to_screen(node.x, node.y)
-                target = chosen if (ci, ni) in self.selection.nodes else plain
-                if node.type == NodeType.CORNER:
-                    target.addRect(QRectF(p.x() - r, p.y() - r, 2 * r, 2 * r))
-                elif node.type == NodeType.SMOOTH:
-                    target.addEllipse(p, r + 0.5, r + 0.5)
-                else:  # G2: a diamond
-                    diamond = [
-                        QPointF(p.x(), p.y() - r - 1),
-                        QPointF(p.x() + r + 1, p.y()),
-                        QPointF(p.x(), p.y() + r + 1),
-                        QPointF(p.x() - r - 1, p.y()),
-                    ]
-                    target.moveTo(diamond[0])
-                    for q in diamond[1:]:
-                        target.lineTo(q)
-                    target.closeSubpath()
-            if contour.nodes and len(contour.nodes) > 1:
+            points = self._screen_points([node.pos for node in contour.nodes])
+            for ni, (node, p) in enumerate(zip(contour.nodes, points, strict=True)):
+                groups.setdefault((node.type.value, (ci, ni) in selected), []).append(p)
+            if len(contour.nodes) > 1:
                 self._paint_start_arrow(painter, ci)
-        painter.setPen(QPen(QColor(20, 60, 140), 1))
-        painter.setBrush(NODE_FILL)
-        painter.drawPath(plain)
-        painter.setPen(QPen(QColor(120, 30, 0), 1))
-        painter.setBrush(SELECTED)
-        painter.drawPath(chosen)
+        ratio = self.devicePixelRatioF()
+        for (kind, chosen), points in groups.items():
+            draw_markers(painter, marker(kind, chosen, ratio), points)
 
     def _paint_start_arrow(self, painter: QPainter, ci: int) -> None:
         """A small arrow at each contour's first node showing its direction."""
@@ -561,16 +540,9 @@ class GlyphCanvas(QWidget):
         painter.drawLine(tip, QPointF(tip.x() - ux * 5 + uy * 4, tip.y() - uy * 5 - ux * 4))
 
     def _paint_shape_handles(self, painter: QPainter) -> None:
-        painter.setPen(QPen(SHAPE_COLOR, 1.2))
-        painter.setBrush(QColor(255, 255, 255))
-        for knob in self.shape_handles():
-            p = self.to_screen(knob.x, knob.y)
-            path = QPainterPath(QPointF(p.x(), p.y() - 5))
-            path.lineTo(p.x() + 5, p.y())
-            path.lineTo(p.x(), p.y() + 5)
-            path.lineTo(p.x() - 5, p.y())
-            path.closeSubpath()
-            painter.drawPath(path)
+        """Diamonds on every conic and rational cubic segment."""
+        knobs = self._screen_points([(k.x, k.y) for k in self.shape_handles()])
+        draw_markers(painter, marker("knob", False, self.devicePixelRatioF()), knobs)
 
 
 def _center(rect: QRectF) -> tuple[float, float]:

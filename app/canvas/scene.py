@@ -1,10 +1,14 @@
-"""What the canvas derives from a glyph: one core.splines.SplineContour per contour, each segment's curve
-as the cubic pieces it is drawn (and exported) with, and QPainterPaths built from them.
+"""What the canvas derives from a glyph: one core.splines.SplineContour per contour, each segment's curve,
+how it is drawn, its shape-parameter knobs, and QPainterPaths built from them.
 
-Dragging a node refits only the segments its contour's scheme says changed (SplineContour.update) and
-re-derives only their pieces; the contour's path is re-assembled from the cached pieces. A contour the
-scheme cannot build (say two nodes dragged onto each other) is drawn as straight lines and flagged, so
-editing goes on and the designer sees where the problem is.
+Dragging a node refits only the segments its contour's scheme says changed (SplineContour.update), and
+only those segments' drawing and knobs are derived again; a contour's path is re-assembled from what is
+cached per segment. Polynomial curves up to cubics are drawn exactly (lineTo, quadTo, cubicTo). Conics
+and rational cubics are drawn as the cubics they export to (``to_cubics``, so the canvas shows what will
+ship), except while a drag is live, when a flattened polyline within the same tolerance stands in (it is
+several times cheaper) until ``refine()`` at the end of the drag. A contour the scheme cannot build (two
+nodes dragged onto each other, say) is drawn as straight lines and flagged, so editing goes on and the
+designer sees where the problem is.
 """
 
 from __future__ import annotations
@@ -12,12 +16,14 @@ from __future__ import annotations
 from PyQt6.QtCore import Qt
 from PyQt6.QtGui import QPainterPath
 
-from core.geometry import Line, curves_to_cubics
+from app.canvas.shape_handles import ShapeHandle, segment_knobs
+from core.geometry import Line, curves_to_cubics, flatten_curves
+from core.geometry.chain import pieces_of
 from core.model import Contour, Glyph
 from core.splines import SplineContour
 
-DRAW_TOLERANCE = 0.05  # font units: how far a drawn cubic piece may stray from the exact curve
-PIECE_CACHE_LIMIT = 20_000  # cubic pieces kept by curve, so undo and redo do not fit curves again
+DRAW_TOLERANCE = 0.05  # font units: how far the drawing may stray from the exact curve
+PIECE_CACHE_LIMIT = 20_000  # drawings kept by curve, so undo and redo do not fit curves again
 
 
 class _Polygon:
@@ -32,42 +38,104 @@ class _Polygon:
         ]
 
 
+def _exact(curve) -> bool:
+    return curve.is_polynomial and curve.degree <= 3
+
+
 class GlyphScene:
     def __init__(self, glyph: Glyph) -> None:
         self.glyph = glyph
-        self._piece_cache: dict[bytes, list] = {}
+        self._drawing_cache: dict[bytes, tuple[str, object]] = {}
+        self.coarse: set[tuple[int, int]] = set()  # segments drawn as polylines during a drag
         self.rebuild()
 
-    def matches(self, glyph: Glyph) -> bool:
-        """Whether the scene was derived from exactly these contour objects (so it is up to date after a
-        live edit of them)."""
-        return len(self.splines) == len(glyph.contours) and all(
-            getattr(sc, "contour", None) is c for sc, c in zip(self.splines, glyph.contours, strict=True)
-        )
-
+    # -- deriving ------------------------------------------------------------------------------------
     def rebuild(self) -> None:
         """Derive everything again (after undo, a structural edit or a change made elsewhere)."""
-        self.splines = [self._spline(c) for c in self.glyph.contours]
-        self.pieces = [self._pieces(sc.curves) for sc in self.splines]
-        self.contour_paths = [self._contour_path(ci) for ci in range(len(self.splines))]
+        self.splines, self.curves, self.drawings, self.knobs, self.contour_paths = [], [], [], [], []
+        self.signatures: list[list] = []
+        self.coarse.clear()
+        for ci in range(len(self.glyph.contours)):
+            self.splines.append(None)
+            self.curves.append([])
+            self.signatures.append([])
+            self.drawings.append([])
+            self.knobs.append([])
+            self.contour_paths.append(QPainterPath())
+            self._derive_contour(ci)
         self._compose()
 
-    def rebuild_contour(self, ci: int) -> None:
+    def rebuild_contour(self, ci: int, live: bool = False) -> None:
         """Derive one contour again (its handles or shape parameters changed)."""
-        self.splines[ci] = self._spline(self.glyph.contours[ci])
-        self.pieces[ci] = self._pieces(self.splines[ci].curves)
-        self.contour_paths[ci] = self._contour_path(ci)
+        self._derive_contour(ci, live)
         self._compose()
 
-    @staticmethod
-    def _spline(contour: Contour):
+    def _derive_contour(self, ci: int, live: bool = False) -> None:
+        contour = self.glyph.contours[ci]
         try:
-            return SplineContour(contour)
+            spline = SplineContour(contour)
         except ValueError as exc:
-            return _Polygon(contour, str(exc))
+            spline = _Polygon(contour, str(exc))
+        self.splines[ci] = spline
+        old, old_signatures = self.curves[ci], self.signatures[ci]
+        new = list(spline.curves)
+        signatures = [(s.kind, sorted(s.params.items())) for s in contour.segments]
+        same = len(old) == len(new) == len(old_signatures)
+        changed = [
+            si
+            for si, curve in enumerate(new)
+            if not (same and old[si] == curve and old_signatures[si] == signatures[si])
+        ]
+        self.curves[ci], self.signatures[ci] = new, signatures
+        if not same:
+            self.drawings[ci] = [None] * len(new)
+            self.knobs[ci] = [[] for _ in new]
+        self._derive_segments(ci, changed, live)
 
-    def problems(self) -> list[tuple[int, str]]:
-        return [(ci, sc.reason) for ci, sc in enumerate(self.splines) if isinstance(sc, _Polygon)]
+    def _derive_segments(self, ci: int, segments: list[int], live: bool) -> None:
+        curves = self.curves[ci]
+        contour = self.glyph.contours[ci]
+        for si, drawing in zip(segments, self._drawings([curves[si] for si in segments], live), strict=True):
+            self.drawings[ci][si] = drawing
+            if any(kind == "polyline" for kind, _data in drawing):
+                self.coarse.add((ci, si))
+            else:
+                self.coarse.discard((ci, si))
+            self.knobs[ci][si] = segment_knobs(ci, si, contour.segments[si], curves[si])
+        self.contour_paths[ci] = self._contour_path(ci)
+
+    def _drawings(self, curves: list, live: bool) -> list[list[tuple[str, object]]]:
+        """How each segment's curve is drawn, piece by piece (a TrueType run is a chain of pieces):
+        ("exact", curve), ("cubics", pieces) or ("polyline", points)."""
+        pieces = [pieces_of(curve) for curve in curves]
+        flat = [piece for group in pieces for piece in group]
+        out: list = [None] * len(flat)
+        keys = {}
+        fit = []
+        for i, piece in enumerate(flat):
+            if _exact(piece):
+                out[i] = ("exact", piece)
+                continue
+            key = piece.homogeneous.tobytes()
+            keys[i] = key
+            if key in self._drawing_cache:
+                out[i] = self._drawing_cache[key]
+            else:
+                fit.append(i)
+        if fit and live:
+            for i, points in zip(fit, flatten_curves([flat[i] for i in fit], DRAW_TOLERANCE), strict=True):
+                out[i] = ("polyline", points)
+        elif fit:
+            if len(self._drawing_cache) > PIECE_CACHE_LIMIT:
+                self._drawing_cache.clear()
+            fitted = curves_to_cubics([flat[i] for i in fit], DRAW_TOLERANCE)
+            for i, (cubics, _error) in zip(fit, fitted, strict=True):
+                out[i] = self._drawing_cache[keys[i]] = ("cubics", cubics)
+        grouped, k = [], 0
+        for group in pieces:
+            grouped.append(out[k : k + len(group)])
+            k += len(group)
+        return grouped
 
     def update(self, changed: dict[int, set[int]]) -> int:
         """Nodes moved during a drag: refit what their schemes say changed. Returns the segments refitted."""
@@ -75,44 +143,61 @@ class GlyphScene:
         for ci, nodes in changed.items():
             spline = self.splines[ci]
             if isinstance(spline, _Polygon):
-                self.rebuild_contour(ci)
+                self._derive_contour(ci, live=True)
                 count += len(self.glyph.contours[ci].segments)
                 continue
             try:
                 refitted = spline.update(sorted(nodes))
             except ValueError as exc:
-                self.splines[ci] = _Polygon(self.glyph.contours[ci], str(exc))
+                self.splines[ci] = spline = _Polygon(self.glyph.contours[ci], str(exc))
                 refitted = list(range(len(self.glyph.contours[ci].segments)))
-            curves = self.splines[ci].curves
-            for si, pieces in zip(refitted, self._pieces([curves[si] for si in refitted]), strict=True):
-                self.pieces[ci][si] = pieces
+            curves = spline.curves
+            for si in refitted:
+                self.curves[ci][si] = curves[si]
+            self._derive_segments(ci, refitted, live=True)
             count += len(refitted)
-            self.contour_paths[ci] = self._contour_path(ci)
         self._compose()
         return count
 
-    def _pieces(self, curves: list) -> list[list]:
-        """Each curve's cubic pieces; curves seen before (same control points and weights) are not fitted
-        again."""
-        keys = [curve.homogeneous.tobytes() for curve in curves]
-        missing = [i for i, key in enumerate(keys) if key not in self._piece_cache]
-        if missing:
-            if len(self._piece_cache) > PIECE_CACHE_LIMIT:
-                self._piece_cache.clear()
-            fitted = curves_to_cubics([curves[i] for i in missing], DRAW_TOLERANCE)
-            for i, (cubics, _error) in zip(missing, fitted, strict=True):
-                self._piece_cache[keys[i]] = cubics
-        return [self._piece_cache[key] for key in keys]
+    def refine(self) -> None:
+        """Replace the polylines drawn during a drag by the exported cubics."""
+        by_contour: dict[int, list[int]] = {}
+        for ci, si in self.coarse:
+            by_contour.setdefault(ci, []).append(si)
+        for ci, segments in by_contour.items():
+            self._derive_segments(ci, segments, live=False)
+        if by_contour:
+            self._compose()
 
+    def matches(self, glyph: Glyph) -> bool:
+        """Whether the scene was derived from exactly these contour objects (so it is up to date after a
+        live edit of them)."""
+        return len(self.splines) == len(glyph.contours) and all(
+            sc.contour is c for sc, c in zip(self.splines, glyph.contours, strict=True)
+        )
+
+    def problems(self) -> list[tuple[int, str]]:
+        return [(ci, sc.reason) for ci, sc in enumerate(self.splines) if isinstance(sc, _Polygon)]
+
+    # -- paths ---------------------------------------------------------------------------------------
     def _contour_path(self, ci: int) -> QPainterPath:
         contour = self.glyph.contours[ci]
         path = QPainterPath()
         if not contour.nodes:
             return path
         path.moveTo(contour.nodes[0].x, contour.nodes[0].y)
-        for pieces in self.pieces[ci]:
-            for c in pieces:
-                path.cubicTo(c[1][0], c[1][1], c[2][0], c[2][1], c[3][0], c[3][1])
+        for kind, data in (item for drawing in self.drawings[ci] for item in drawing):
+            if kind == "polyline":
+                for x, y in data[1:]:
+                    path.lineTo(x, y)
+                continue
+            for c in [data.points] if kind == "exact" else data:
+                if len(c) == 2:
+                    path.lineTo(c[1][0], c[1][1])
+                elif len(c) == 3:
+                    path.quadTo(c[1][0], c[1][1], c[2][0], c[2][1])
+                else:
+                    path.cubicTo(c[1][0], c[1][1], c[2][0], c[2][1], c[3][0], c[3][1])
         if contour.closed:
             path.closeSubpath()
         return path
@@ -124,14 +209,18 @@ class GlyphScene:
             path.addPath(sub)
         self.path = path
 
+    # -- queries -------------------------------------------------------------------------------------
     def curve(self, ci: int, si: int):
-        return self.splines[ci].curves[si]
+        return self.curves[ci][si]
+
+    def shape_handles(self) -> list[ShapeHandle]:
+        return [knob for contour in self.knobs for segment in contour for knob in segment]
 
     def nearest_segment(self, x: float, y: float, reach: float) -> tuple[int, int, float, float] | None:
         """(contour, segment, t, distance) of the segment nearest to (x, y) within ``reach``."""
         best = None
-        for ci, sc in enumerate(self.splines):
-            for si, curve in enumerate(sc.curves):
+        for ci, curves in enumerate(self.curves):
+            for si, curve in enumerate(curves):
                 x0, y0, x1, y1 = curve.bounds()
                 if x < x0 - reach or x > x1 + reach or y < y0 - reach or y > y1 + reach:
                     continue

@@ -36,20 +36,18 @@ def tension_range(contour: Contour) -> tuple[float, float]:
     return TENSION_RANGE["c2" if contour.params.get("continuity") == "c2" else "c1"]
 
 
-def shape_handles(contours: list[Contour], curve_of) -> list[ShapeHandle]:
-    """Every knob of every conic and rational cubic segment; ``curve_of(ci, si)`` gives the drawn curve."""
-    out = []
-    for ci, contour in enumerate(contours):
-        for si, seg in enumerate(contour.segments):
-            if seg.kind == SegmentKind.CONIC and "weight" in seg.params and seg.handles:
-                x, y = np.asarray(curve_of(ci, si).point(0.5), float)
-                out.append(ShapeHandle(ci, si, "weight", float(x), float(y), seg.params.get("weight", 1.0)))
-            elif seg.kind == SegmentKind.RATIONAL_CUBIC:
-                curve = curve_of(ci, si)
-                for param, t in RATIONAL_POSITIONS.items():
-                    x, y = np.asarray(curve.point(t), float)
-                    out.append(ShapeHandle(ci, si, param, float(x), float(y), seg.params.get(param, 3.0)))
-    return out
+def segment_knobs(ci: int, si: int, seg, curve) -> list[ShapeHandle]:
+    """The knobs of one segment (none unless it is a conic by weight or a rational cubic)."""
+    if seg.kind == SegmentKind.CONIC and "weight" in seg.params and seg.handles:
+        x, y = np.asarray(curve.point(0.5), float)
+        return [ShapeHandle(ci, si, "weight", float(x), float(y), seg.params["weight"])]
+    if seg.kind == SegmentKind.RATIONAL_CUBIC:
+        points = np.asarray(curve.point(np.array(list(RATIONAL_POSITIONS.values()))), float)
+        return [
+            ShapeHandle(ci, si, param, float(x), float(y), seg.params.get(param, 3.0))
+            for param, (x, y) in zip(RATIONAL_POSITIONS, points, strict=True)
+        ]
+    return []
 
 
 def conic_weight_at(contour: Contour, si: int, x: float, y: float) -> float:

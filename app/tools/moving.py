@@ -1,12 +1,12 @@
 """Moving selected nodes and handles: a node carries its attached handles, a lone handle at a smooth
 node turns the opposite handle with it. Positions are set from where the drag started, so rounding
-(snapping) never accumulates. ``move_by`` reports what the scene must refit: nodes that moved (a
-position-only refit) and contours whose handles moved (those are derived again)."""
+(snapping) never accumulates. ``move_by`` reports what the scene must refit: the nodes that moved and
+the end nodes of segments whose handles moved (SplineContour.update reads hand-set handles afresh)."""
 
 from __future__ import annotations
 
 from app.canvas.selection import Selection
-from app.editing import attached_handles, keep_smooth
+from app.editing import attached_handles, keep_smooth, opposite_handle
 from core.model import Glyph
 
 
@@ -24,11 +24,19 @@ class PointMover:
         self.changed: dict[int, set[int]] = {}
         for ci, ni in self.nodes:
             self.changed.setdefault(ci, set()).add(ni)
-        self.handle_contours = {ci for ci, _si, _hi in self.handles}
+        for ci, si, hi in self.handles:
+            self._segment_changed(ci, si)
+            if self.lone_handle == (ci, si, hi):
+                found = opposite_handle(glyph.contours[ci], si, hi)
+                if found is not None:
+                    self._segment_changed(ci, found[1])
 
-    def move_by(self, dx: float, dy: float) -> tuple[dict[int, set[int]], set[int]]:
-        """Put everything at its start position plus (dx, dy).
-        Returns ({contour: nodes moved}, {contours whose handles moved})."""
+    def _segment_changed(self, ci: int, si: int) -> None:
+        n = len(self.glyph.contours[ci].nodes)
+        self.changed.setdefault(ci, set()).update({si, (si + 1) % n})
+
+    def move_by(self, dx: float, dy: float) -> dict[int, set[int]]:
+        """Put everything at its start position plus (dx, dy). Returns {contour: nodes to refit at}."""
         contours = self.glyph.contours
         for (ci, ni), (x, y) in self.nodes.items():
             node = contours[ci].nodes[ni]
@@ -38,4 +46,4 @@ class PointMover:
         if self.lone_handle is not None:
             ci, si, hi = self.lone_handle
             keep_smooth(contours[ci], si, hi)
-        return self.changed, self.handle_contours
+        return self.changed

@@ -95,7 +95,7 @@ class SelectTool(Tool):
         if self.mode == "move":
             ax, ay = self.anchor
             sx, sy = canvas.snap(ax + x - self.press[0], ay + y - self.press[1])
-            canvas.moved(*self.mover.move_by(sx - ax, sy - ay))
+            canvas.moved(self.mover.move_by(sx - ax, sy - ay))
             canvas.set_readout(f"x {sx:g}  y {sy:g}  (Δ {sx - ax:g}, {sy - ay:g})")
         elif self.mode == "shape":
             knob = self.knob

@@ -6,7 +6,6 @@ from __future__ import annotations
 import pytest
 from PyQt6.QtCore import Qt
 
-from app.canvas.shape_handles import shape_handles
 from core.model import NodeType, SegmentKind
 
 CTRL = Qt.KeyboardModifier.ControlModifier
@@ -65,6 +64,9 @@ def test_dragging_a_node_carries_its_handles_and_a_handle_keeps_a_smooth_node_sm
     ox, oy = glyph.contours[0].segments[2].handles[0]
     cross = (hx - 400) * (oy - 400) - (hy - 400) * (ox - 400)
     assert abs(cross) < 1e-6 and (hx - 400) * (ox - 400) + (hy - 400) * (oy - 400) < 0
+    # the drawn curves follow both handles (refitted live, not only at the end)
+    assert canvas.scene.curve(0, 1).points[2] == pytest.approx((hx, hy))
+    assert canvas.scene.curve(0, 2).points[1] == pytest.approx((ox, oy))
 
 
 def test_arrow_keys_nudge_by_one_and_shift_by_ten(qtbot, glyph_window, ui):
@@ -198,7 +200,7 @@ def test_shape_handles_change_conic_weight_and_rational_tension_with_readout(qtb
     def seg(i):
         return canvas.glyph.contours[0].segments[i]
 
-    knobs = {(k.segment, k.param): k for k in shape_handles(canvas.glyph.contours, canvas.scene.curve)}
+    knobs = {(k.segment, k.param): k for k in canvas.shape_handles()}
     assert set(knobs) == {(2, "weight"), (3, "v"), (3, "w")}
     conic = knobs[(2, "weight")]
     # shoulder = M + w/(1+w)(A - M) with M = (250, 400), A = (400, 500): pull it towards the apex
