@@ -16,13 +16,12 @@ from pathlib import Path
 import numpy as np
 
 from core.capture.binarize import binarize
-from core.capture.boundary import trace_boundaries
 from core.capture.fit import fit_boundary
 from core.capture.load import load_image
 from core.capture.options import DEFAULT_OPTIONS
 from core.capture.structure import clean_pieces, pieces_to_contour
 from core.capture.svg import contours_to_svg
-from core.capture.trace import detect, settings_for
+from core.capture.trace import boundaries_of, detect, settings_for
 
 FONT_DIRS = ["/usr/share/fonts/truetype/dejavu", "/usr/share/fonts/dejavu", "/usr/local/share/fonts"]
 PPEM = 150
@@ -59,7 +58,7 @@ def trace_timed(image: np.ndarray, times: dict[str, list[float]]) -> None:
     marks.append(time.process_time())
     binary = binarize(dark)
     marks.append(time.process_time())
-    boundaries = trace_boundaries(binary.field)
+    boundaries = boundaries_of(binary)
     marks.append(time.process_time())
     settings = settings_for(boundaries, binary.graded, DEFAULT_OPTIONS)
     corners = [detect(b.points, settings, DEFAULT_OPTIONS) for b in boundaries]

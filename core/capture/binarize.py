@@ -18,7 +18,9 @@ import numpy as np
 
 from core.capture.options import DEFAULT_OPTIONS, CaptureOptions
 
-UNEVEN_LIGHT = 0.2  # spread of the paper levels (2nd-98th percentile) above which "auto" thresholds locally
+UNEVEN_LIGHT = (
+    0.2  # paper-level spread (5th-75th percentile: glyph edge pixels stay above) for "auto" to go local
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -75,7 +77,7 @@ def level_field(dark: np.ndarray, options: CaptureOptions) -> tuple[np.ndarray, 
     paper_values = dark[dark < t]
     uneven = (
         paper_values.size > 0
-        and float(np.percentile(paper_values, 98) - np.percentile(paper_values, 2)) > UNEVEN_LIGHT
+        and float(np.percentile(paper_values, 75) - np.percentile(paper_values, 5)) > UNEVEN_LIGHT
     )
     if (method == "adaptive" or uneven) and min(dark.shape) >= 16:
         light = 1.0 - dark

@@ -60,8 +60,12 @@ def polygon_area(points: np.ndarray) -> float:
     return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
 
 
-def trace_boundaries(field: np.ndarray, min_points: int = 3) -> list[Boundary]:
-    """All closed zero-level boundaries of the field (ink where field > 0), outer ones first by size."""
+def trace_boundaries(field: np.ndarray, min_points: int = 3, area: bool = False) -> list[Boundary]:
+    """All closed zero-level boundaries of the field (ink where field > 0), outer ones first by size.
+
+    ``area`` places crossings for an anti-aliased (box-filtered) image by the ink between the two pixel
+    centres instead of by linear interpolation; the field must then be coverage - 0.5.
+    """
     f = np.pad(np.asarray(field, np.float32), 1, constant_values=-1.0)
     h, w = f.shape
     inside = f > 0
@@ -89,7 +93,7 @@ def trace_boundaries(field: np.ndarray, min_points: int = 3) -> list[Boundary]:
         return []
     s = np.concatenate(src)
     d = np.concatenate(dst)
-    pos = _crossing_positions(f, s, w, n_h)
+    pos = _crossing_positions(f, s, w, n_h, area)
     succ = dict(zip(s.tolist(), d.tolist(), strict=True))
     index = dict(zip(s.tolist(), range(len(s)), strict=True))
     loops: list[Boundary] = []
@@ -121,7 +125,7 @@ def _edge_id(edge: int, r: np.ndarray, c: np.ndarray, w: int, n_h: int) -> np.nd
     return n_h + r * w + c + 1
 
 
-def _crossing_positions(f: np.ndarray, ids: np.ndarray, w: int, n_h: int) -> np.ndarray:
+def _crossing_positions(f: np.ndarray, ids: np.ndarray, w: int, n_h: int, area: bool) -> np.ndarray:
     """Sub-pixel position of each crossing: linear interpolation of the field between the two centres."""
     vertical = ids >= n_h
     k = np.where(vertical, ids - n_h, ids)
@@ -129,7 +133,13 @@ def _crossing_positions(f: np.ndarray, ids: np.ndarray, w: int, n_h: int) -> np.
     r2 = np.where(vertical, r + 1, r)
     c2 = np.where(vertical, c, c + 1)
     fa, fb = f[r, c], f[r2, c2]
-    t = fa / (fa - fb)
+    if area:
+        # a box-filtered (anti-aliased) step edge: the ink between the two centres, ca + cb with c = f + 0.5
+        # around the 0.5 level, puts the edge 0.5 - (fa + fb) from a paper centre exactly, where linear
+        # interpolation of the coverage is off by up to a fifth of a pixel
+        t = np.clip(np.where(fa > 0, 0.5 + (fa + fb), 0.5 - (fa + fb)), 0.0, 1.0)
+    else:
+        t = fa / (fa - fb)
     # padded index -> image pixel frame: padded centre (r, c) is image centre (c - 0.5, r - 0.5)
     x = c - 0.5 + t * (c2 - c)
     y = r - 0.5 + t * (r2 - r)

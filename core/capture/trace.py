@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from core.capture.binarize import binarize
+from core.capture.binarize import Binary, binarize
 from core.capture.boundary import Boundary, trace_boundaries
 from core.capture.corners import detect_corners
 from core.capture.corners.twoscale import twoscale
@@ -71,13 +71,19 @@ def fit(
     raise ValueError(f"unknown fitter {options.fitter!r}; choose from {', '.join(FITTERS)}")
 
 
+def boundaries_of(binary: Binary) -> list[Boundary]:
+    """Sub-pixel boundaries of a binarized image; anti-aliased coverage (a clean gray image thresholded at
+    its midpoint) places its crossings by area, everything else by linear interpolation."""
+    return trace_boundaries(binary.field, area=binary.graded and binary.method == "midpoint")
+
+
 def trace_pieces(
     source, options: CaptureOptions = DEFAULT_OPTIONS
 ) -> tuple[list[list[Piece]], tuple[int, int]]:
     """Fitted pieces of every boundary (pixel frame) and the image size (width, height)."""
     dark = load_image(source, options.max_pixels)
     binary = binarize(dark, options)
-    boundaries = trace_boundaries(binary.field)
+    boundaries = boundaries_of(binary)
     if not boundaries:
         return [], (dark.shape[1], dark.shape[0])
     settings = settings_for(boundaries, binary.graded, options)
