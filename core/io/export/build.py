@@ -19,6 +19,7 @@ from fontTools.misc.roundTools import otRound
 from fontTools.pens.boundsPen import BoundsPen
 from fontTools.pens.t2CharStringPen import T2CharStringPen
 from fontTools.pens.ttGlyphPen import TTGlyphPen
+from fontTools.ttLib import TTFont
 
 from core.errors import GlyphsmithError
 from core.io.atomic_file import atomic_path
@@ -41,7 +42,7 @@ class BuildReport:
     cubics to quadratics), ``rounding_error`` the bound from integer coordinates.
     """
 
-    path: Path
+    path: Path | None
     format: str
     glyph_count: int
     max_error: float
@@ -168,18 +169,33 @@ def build_font(
 ) -> BuildReport:
     """Write ``font`` as an OTF, TTF or WOFF2 at ``path`` (format from the extension unless given).
 
+    See ``compile_font`` for the options. The file is written to a temp sibling and moved into place, so
+    a failed build leaves no file behind (and an older file at ``path`` untouched).
+    """
+    fmt = (format or format_for(path)).lower()
+    if not Path(path).parent.is_dir():
+        raise GlyphsmithError(f"{path}: the folder does not exist")
+    tt_font, report = compile_font(font, fmt, keep_overlaps=keep_overlaps, max_error=max_error)
+    with atomic_path(path) as tmp:
+        tt_font.save(tmp)
+    report.path = Path(path)
+    return report
+
+
+def compile_font(
+    font: Font, format: str = "otf", keep_overlaps: bool = False, max_error: float | None = None
+) -> tuple[TTFont, BuildReport]:
+    """The font as a fontTools TTFont in memory (``format`` otf, ttf or woff2) and its build report.
+
     ``max_error`` bounds the cubic-to-quadratic conversion of TrueType outlines (fontTools cu2qu) in font
     units; default ``DEFAULT_MAX_ERROR`` per 1000 em, scaled to the font's units per em. Conics and rational
     cubics reach the pens as cubics within ``CUBIC_MAX_ERROR`` (core.model.pens). Rounding to integer
     coordinates adds at most sqrt(2)/2; the report's ``error_bound`` is the sum. Problems in the data
-    (degenerate contours, duplicate code points, missing info) become warnings naming the glyph; the file
-    is written to a temp sibling and moved into place, so a failed build leaves no file behind.
+    (degenerate contours, duplicate code points, missing info) become warnings naming the glyph.
     """
-    fmt = (format or format_for(path)).lower()
+    fmt = format.lower()
     if fmt not in FORMATS:
         raise ValueError(f"format must be one of {FORMATS}, not {format!r}")
-    if not Path(path).parent.is_dir():
-        raise GlyphsmithError(f"{path}: the folder does not exist")
     warnings: list[str] = []
     warn = warnings.append
     m = tables.checked_metrics(font.info, warn)
@@ -248,7 +264,5 @@ def build_font(
     compile_features(fb.font, font.features, font.kerning, font.groups, warn)
     if fmt == "woff2":
         fb.font.flavor = "woff2"
-    with atomic_path(path) as tmp:
-        fb.save(tmp)
     approximation = CUBIC_MAX_ERROR + (max_error if truetype else 0.0)
-    return BuildReport(Path(path), fmt, len(order), approximation, ROUNDING_ERROR, warnings)
+    return fb.font, BuildReport(None, fmt, len(order), approximation, ROUNDING_ERROR, warnings)

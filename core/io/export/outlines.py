@@ -154,10 +154,21 @@ def remove_overlaps(contours: list[Ops], clockwise: bool) -> list[Ops]:
 
 
 def to_quadratic(ops: Ops, max_error: float) -> Ops:
-    """Cubics replaced by quadratic splines within ``max_error`` font units (fontTools cu2qu)."""
+    """Cubics replaced by quadratic splines within ``max_error`` font units (fontTools cu2qu), with
+    on-curve points that sit exactly between their off-curve neighbours left implied (TrueType's
+    compact form; pathops makes them explicit when it splits a spline into single quadratics)."""
     rec = RecordingPen()
     _replay(ops, Cu2QuPen(rec, max_error, reverse_direction=False, all_quadratic=True))
-    return rec.value
+    out: Ops = []
+    for op, args in rec.value:
+        if op == "qCurveTo" and out and out[-1][0] == "qCurveTo" and len(out[-1][1]) >= 2:
+            *offs, on = out[-1][1]
+            a, b = offs[-1], args[0]
+            if on == ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2):
+                out[-1] = ("qCurveTo", (*offs, *args))
+                continue
+        out.append((op, args))
+    return out
 
 
 def _is_flipped(transform: Transform) -> bool:

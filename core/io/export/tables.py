@@ -13,6 +13,8 @@ import re
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from fontTools.ttLib.tables.O_S_2f_2 import Panose
+
 from core.errors import GlyphsmithError
 from core.model import FontInfo
 
@@ -22,6 +24,18 @@ _RIBBI = {
     "bold": (True, False),
     "bold italic": (True, True),
 }
+_PANOSE_FIELDS = (
+    "bFamilyType",
+    "bSerifStyle",
+    "bWeight",
+    "bProportion",
+    "bContrast",
+    "bStrokeVariation",
+    "bArmStyle",
+    "bLetterForm",
+    "bMidline",
+    "bXHeight",
+)
 _WEIGHTS = [
     ("thin", 100),
     ("extralight", 200),
@@ -229,6 +243,11 @@ def os2_values(info: FontInfo, family: str, m: Metrics, y_min: float, y_max: flo
         "yStrikeoutSize": _extra_int(info, "openTypeOS2StrikeoutSize", thickness),
         "yStrikeoutPosition": _extra_int(info, "openTypeOS2StrikeoutPosition", (m.x_height + thickness) / 2),
     }
+    panose = info.extra.get("openTypeOS2Panose")
+    if isinstance(panose, list | tuple) and len(panose) == 10:
+        values["panose"] = Panose()
+        for attr, v in zip(_PANOSE_FIELDS, panose, strict=True):
+            setattr(values["panose"], attr, int(v))
     family_class = info.extra.get("openTypeOS2FamilyClass")
     if isinstance(family_class, list | tuple) and len(family_class) == 2:
         values["sFamilyClass"] = int(family_class[0]) << 8 | int(family_class[1])
