@@ -14,6 +14,7 @@ import os
 from xml.sax.saxutils import quoteattr
 
 import uharfbuzz as hb
+from fontTools.pens.recordingPen import DecomposingRecordingPen
 from fontTools.pens.svgPathPen import SVGPathPen
 
 from core.io.atomic_file import atomic_path
@@ -31,8 +32,10 @@ def _num(v: float) -> str:
 def glyph_path(font: Font, name: str) -> str:
     """The glyph's outline (components decomposed) as SVG path data in font units, y up."""
     glyph_set = ModelGlyphSet(font.glyphs)
-    pen = SVGPathPen(glyph_set, ntos=_num)
-    glyph_set[name].draw(pen)
+    rec = DecomposingRecordingPen(glyph_set, skipMissingComponents=True)
+    glyph_set[name].draw(rec)
+    pen = SVGPathPen(None, ntos=_num)
+    rec.replay(pen)
     return pen.getCommands()
 
 

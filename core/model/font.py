@@ -38,10 +38,10 @@ class Font:
     data: dict[str, bytes] = field(default_factory=dict)
 
     def ordered_glyphs(self) -> list[Glyph]:
-        """Glyphs in glyph order, then any not listed there in insertion order."""
-        seen = [n for n in self.glyph_order if n in self.glyphs]
-        rest = [n for n in self.glyphs if n not in set(seen)]
-        return [self.glyphs[n] for n in seen + rest]
+        """Glyphs in glyph order (each once), then any not listed there in insertion order."""
+        seen = dict.fromkeys(n for n in self.glyph_order if n in self.glyphs)
+        rest = [n for n in self.glyphs if n not in seen]
+        return [self.glyphs[n] for n in [*seen, *rest]]
 
     def add_glyph(self, glyph: Glyph) -> None:
         if glyph.name in self.glyphs:

@@ -25,7 +25,7 @@ from core.errors import GlyphsmithError
 from core.io.atomic_file import atomic_path
 from core.io.export import tables
 from core.io.export.features import compile_features
-from core.io.export.outlines import ROUNDING_ERROR, Outline, glyph_outline
+from core.io.export.outlines import ROUNDING_ERROR, ModelGlyphSet, Outline, glyph_outline
 from core.model import Contour, Font, Glyph, Node, Segment
 from core.model.pens import CUBIC_MAX_ERROR
 
@@ -160,6 +160,53 @@ def _rounded(outline: Outline) -> Outline:
     return Outline(contours, components)
 
 
+def _setup_glyf(fb: FontBuilder, outlines: dict[str, Outline]) -> dict[str, tuple]:
+    """The glyf table (TTGlyphPen); returns each glyph's bounds (composites included)."""
+    glyf = {}
+    for name, outline in outlines.items():
+        pen = TTGlyphPen(outlines)
+        outline.draw(pen)
+        glyf[name] = pen.glyph()
+    fb.setupGlyf(glyf)
+    return {
+        n: (g.xMin, g.yMin, g.xMax, g.yMax) for n, g in fb.font["glyf"].glyphs.items() if hasattr(g, "xMin")
+    }
+
+
+def _setup_cff(fb, outlines, advances, ps_name, top, private) -> dict[str, tuple]:
+    """The CFF table (T2CharStringPen, no subroutines); returns each glyph's exact bounds."""
+    charstrings, bounds = {}, {}
+    for name, outline in outlines.items():
+        pen = T2CharStringPen(advances[name], None)
+        outline.draw(pen)
+        charstrings[name] = pen.getCharString()
+        bounds_pen = BoundsPen(None)
+        outline.draw(bounds_pen)
+        if bounds_pen.bounds is not None:
+            bounds[name] = bounds_pen.bounds
+    fb.setupCFF(ps_name, top, charstrings, private)
+    return bounds
+
+
+def _set_cff_extents(fb: FontBuilder, bounds: dict[str, tuple], advances: dict[str, int]) -> None:
+    """head, CFF FontBBox and hhea extents from the bounds already measured, so that saving does not run
+    every charstring again to find them (fontTools' recalcBBoxes does, twice)."""
+    font = fb.font
+    font.recalcBBoxes = False
+    boxes = list(bounds.values()) or [(0, 0, 0, 0)]
+    box = [otRound(v) for v in (min(b[0] for b in boxes), min(b[1] for b in boxes))] + [
+        otRound(v) for v in (max(b[2] for b in boxes), max(b[3] for b in boxes))
+    ]
+    font["head"].xMin, font["head"].yMin, font["head"].xMax, font["head"].yMax = box
+    font["CFF "].cff.topDictIndex[0].FontBBox = box
+    hhea = font["hhea"]
+    hhea.advanceWidthMax = max(advances.values())
+    inked = [(advances[n], otRound(b[0]), otRound(b[2])) for n, b in bounds.items()] or [(0, 0, 0)]
+    hhea.minLeftSideBearing = min(x0 for _, x0, _ in inked)
+    hhea.minRightSideBearing = min(adv - x1 for adv, _, x1 in inked)
+    hhea.xMaxExtent = max(x1 for _, _, x1 in inked)
+
+
 def build_font(
     font: Font,
     path: str | os.PathLike,
@@ -214,47 +261,19 @@ def compile_font(
     fb.setupGlyphOrder(order)
     fb.setupCharacterMap(cmap)
     advances = {name: _advance(glyphs[name], warn) for name in order}
-    outlines = {
-        name: _rounded(
-            glyph_outline(
-                glyphs[name],
-                glyphs,
-                truetype=truetype,
-                max_error=max_error,
-                keep_overlaps=keep_overlaps,
-                warn=warn,
-            )
-        )
-        for name in order
-    }
+    glyph_set = ModelGlyphSet(glyphs)
+    options = {"truetype": truetype, "max_error": max_error, "keep_overlaps": keep_overlaps, "warn": warn}
+    outlines = {name: _rounded(glyph_outline(glyphs[name], glyph_set, **options)) for name in order}
     if truetype:
-        glyf = {}
-        for name in order:
-            pen = TTGlyphPen(outlines)
-            outlines[name].draw(pen)
-            glyf[name] = pen.glyph()
-        fb.setupGlyf(glyf)
-        table = fb.font["glyf"]
-        bounds = {n: (g.xMin, g.yMin, g.xMax, g.yMax) for n, g in table.glyphs.items() if hasattr(g, "xMin")}
+        bounds = _setup_glyf(fb, outlines)
     else:
-        charstrings, bounds = {}, {}
-        for name in order:
-            pen = T2CharStringPen(advances[name], None)
-            outlines[name].draw(pen)
-            charstrings[name] = pen.getCharString()
-            bounds_pen = BoundsPen(None)
-            outlines[name].draw(bounds_pen)
-            if bounds_pen.bounds is not None:
-                bounds[name] = bounds_pen.bounds
         ps_name = tables.postscript_name(font.info, family)
-        fb.setupCFF(
-            ps_name,
-            tables.cff_top_dict(font.info, family, m),
-            charstrings,
-            tables.cff_private_dict(font.info),
-        )
+        top = tables.cff_top_dict(font.info, family, m)
+        bounds = _setup_cff(fb, outlines, advances, ps_name, top, tables.cff_private_dict(font.info))
     fb.setupHorizontalMetrics({n: (advances[n], otRound(bounds[n][0]) if n in bounds else 0) for n in order})
     fb.setupHorizontalHeader(**tables.hhea_values(font.info, m))
+    if not truetype:
+        _set_cff_extents(fb, bounds, advances)
     fb.setupNameTable(tables.name_strings(font.info, family))
     y_min = min((b[1] for b in bounds.values()), default=0)
     y_max = max((b[3] for b in bounds.values()), default=0)

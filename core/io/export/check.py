@@ -22,7 +22,7 @@ from fontTools.pens.recordingPen import DecomposingRecordingPen, RecordingPen
 from core.geometry import Bezier
 from core.io.export.build import valid_components
 from core.io.export.outlines import ModelGlyphSet, encloses_area
-from core.io.export.segments import SegmentPen, polyline
+from core.io.export.segments import SegmentPen, sample_segments
 from core.model import Font, Glyph
 from core.model.pens import draw_glyph
 
@@ -81,7 +81,9 @@ def _self_intersection(segments: list[np.ndarray], spacing: float):
     simple = pathops.simplify(path, fix_winding=False, keep_starting_points=True)
     if len(list(simple.contours)) == 1 and math.isclose(abs(simple.area), abs(path.area), rel_tol=1e-6):
         return None
-    pts = np.concatenate([polyline(s, spacing)[:-1] for s in segments])
+    pts, _ = sample_segments(segments, spacing)
+    pts = pts[np.r_[np.any(pts[1:] != pts[:-1], axis=1), True]]  # joins once; ring closes itself
+    pts = pts[:-1] if np.array_equal(pts[0], pts[-1]) else pts
     a, b = pts, np.roll(pts, -1, axis=0)
     n = len(a)
     for i in range(n):

@@ -54,10 +54,12 @@ class Outline:
 
 
 class ModelGlyphSet(Mapping):
-    """The font's glyphs as a fontTools glyph set (objects with ``draw(pen)``), for decomposition."""
+    """The font's glyphs as a fontTools glyph set (objects with ``draw(pen)``), for decomposition; it
+    remembers each glyph's control box (components decomposed) once asked."""
 
     def __init__(self, glyphs: Mapping[str, Glyph]):
         self._glyphs = glyphs
+        self._boxes: dict[str, tuple | None] = {}
 
     def __getitem__(self, name: str):
         glyph = self._glyphs[name]
@@ -69,6 +71,22 @@ class ModelGlyphSet(Mapping):
     def __len__(self) -> int:
         return len(self._glyphs)
 
+    def control_box(self, name: str, transform: Transform = (1, 0, 0, 1, 0, 0)) -> tuple | None:
+        """(xmin, ymin, xmax, ymax) around the glyph's control points under ``transform``, or None."""
+        if name not in self._boxes:
+            pen = ControlBoundsPen(None)
+            rec = DecomposingRecordingPen(self)
+            self[name].draw(rec)
+            rec.replay(pen)
+            self._boxes[name] = pen.bounds
+        box = self._boxes[name]
+        if box is None:
+            return None
+        a, b, c, d, dx, dy = transform
+        xs = [a * x + c * y + dx for x in (box[0], box[2]) for y in (box[1], box[3])]
+        ys = [b * x + d * y + dy for x in (box[0], box[2]) for y in (box[1], box[3])]
+        return min(xs), min(ys), max(xs), max(ys)
+
 
 @dataclass(slots=True)
 class _Drawable:
@@ -79,8 +97,18 @@ class _Drawable:
 
 
 def split_contours(ops: Ops) -> list[Ops]:
+    """Pen commands cut into one list per contour, each starting with ``moveTo``.
+
+    A TrueType contour of off-curve points only (``qCurveTo(..., None)`` with no ``moveTo``) starts at
+    its implied on-curve point between the last and first off-curve points, and ends there.
+    """
     contours: list[Ops] = []
     for op, args in ops:
+        if op == "qCurveTo" and args[-1] is None:
+            offs = args[:-1]
+            start = ((offs[-1][0] + offs[0][0]) / 2, (offs[-1][1] + offs[0][1]) / 2)
+            contours.append([("moveTo", (start,)), ("qCurveTo", (*offs, start))])
+            continue
         if op == "moveTo":
             contours.append([])
         if op == "addComponent" or not contours:
@@ -94,6 +122,10 @@ def _close(ops: Ops) -> Ops:
     if ops and ops[-1][0] in ("closePath", "endPath"):
         ops = ops[:-1]
     return [*ops, ("closePath", ())]
+
+
+def _fmt(p) -> str:
+    return f"({p[0]:g}, {p[1]:g})"
 
 
 def _replay(ops: Ops, pen) -> None:
@@ -185,7 +217,8 @@ def _stays_composite(glyph: Glyph, glyph_set: ModelGlyphSet, *, truetype: bool, 
 
     Only glyphs made of components alone, unflipped (a flip would reverse the contours' direction) and
     with transforms that fit F2Dot14; unless overlaps are kept, the components' control boxes must also be
-    disjoint, so that there is no overlap a reference would hide from overlap removal.
+    disjoint (not even touching), so that there is no overlap or shared edge a reference would hide from
+    overlap removal.
     """
     comps = glyph.components
     if not (truetype and comps and not glyph.contours):
@@ -194,16 +227,9 @@ def _stays_composite(glyph: Glyph, glyph_set: ModelGlyphSet, *, truetype: bool, 
         return False
     if keep_overlaps:
         return True
-    boxes = []
-    for c in comps:
-        rec = DecomposingRecordingPen(glyph_set)
-        rec.addComponent(c.base, c.transform)
-        pen = ControlBoundsPen(None)
-        rec.replay(pen)
-        if pen.bounds is not None:
-            boxes.append(pen.bounds)
+    boxes = [b for b in (glyph_set.control_box(c.base, c.transform) for c in comps) if b is not None]
     return not any(
-        a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+        a[0] <= b[2] and b[0] <= a[2] and a[1] <= b[3] and b[1] <= a[3]
         for i, a in enumerate(boxes)
         for b in boxes[i + 1 :]
     )
@@ -211,30 +237,31 @@ def _stays_composite(glyph: Glyph, glyph_set: ModelGlyphSet, *, truetype: bool, 
 
 def glyph_outline(
     glyph: Glyph,
-    glyphs: Mapping[str, Glyph],
+    glyph_set: ModelGlyphSet,
     *,
     truetype: bool,
     max_error: float,
     keep_overlaps: bool,
     warn: Callable[[str], None],
 ) -> Outline:
-    """The glyph's outline for a CFF (``truetype=False``) or glyf table; ``glyphs`` resolves components.
+    """The glyph's outline for a CFF (``truetype=False``) or glyf table; ``glyph_set`` resolves components.
 
     Components must already be valid (bases exist, no cycles): see ``build.valid_components``.
     """
-    glyph_set = ModelGlyphSet(glyphs)
     if _stays_composite(glyph, glyph_set, truetype=truetype, keep_overlaps=keep_overlaps):
         return Outline(components=[(c.base, tuple(c.transform)) for c in glyph.components])
     rec = DecomposingRecordingPen(glyph_set)
     draw_glyph(glyph, rec)
     contours = []
     for ops in split_contours(rec.value):
-        if ops[-1][0] != "closePath":
-            warn(f"glyph {glyph.name!r}: open contour closed for export")
+        is_open = ops[-1][0] != "closePath"
         ops = _close(ops)
         if _points(ops) < 3 or not encloses_area(ops):
-            warn(f"glyph {glyph.name!r}: degenerate contour (no area) dropped")
+            start = _fmt(ops[0][1][0])
+            warn(f"glyph {glyph.name!r}: degenerate contour at {start} (no area) dropped")
             continue
+        if is_open:
+            warn(f"glyph {glyph.name!r}: open contour at {_fmt(ops[0][1][0])} closed for export")
         contours.append(ops)
     if not keep_overlaps and contours:
         try:

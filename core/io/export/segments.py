@@ -48,16 +48,28 @@ class SegmentPen(BasePen):
         return [s for contour in self.contours for s in contour]
 
 
-def bezier_points(ctrl: np.ndarray, t: np.ndarray) -> np.ndarray:
-    """Points of the Bezier curve with control points ``ctrl`` (k, 2) at parameters ``t`` (Bernstein form)."""
-    degree = len(ctrl) - 1
-    k = np.arange(degree + 1)
-    coeff = np.array([math.comb(degree, i) for i in k], float)
-    return (coeff * t[:, None] ** k * (1 - t[:, None]) ** (degree - k)) @ ctrl
+def sample_segments(segments: list[np.ndarray], spacing: float) -> tuple[np.ndarray, np.ndarray]:
+    """Points along every segment, about ``spacing`` apart (both ends included), and each point's segment.
 
-
-def polyline(ctrl: np.ndarray, spacing: float) -> np.ndarray:
-    """The segment as a polyline with vertices at most about ``spacing`` apart along the curve."""
-    length = float(np.linalg.norm(np.diff(ctrl, axis=0), axis=1).sum())
-    n = max(2, math.ceil(length / spacing) + 1)
-    return bezier_points(ctrl, np.linspace(0.0, 1.0, n))
+    Returns ``(points (N, 2), owner (N,))`` with each segment's points contiguous and in order of t;
+    segments of one degree are evaluated together in Bernstein form.
+    """
+    if not segments:
+        return np.empty((0, 2)), np.empty(0, int)
+    points, owners = [], []
+    for degree in sorted({len(s) - 1 for s in segments}):
+        group = np.array([i for i, s in enumerate(segments) if len(s) == degree + 1])
+        ctrl = np.stack([segments[i] for i in group])
+        length = np.linalg.norm(np.diff(ctrl, axis=1), axis=2).sum(axis=1)
+        n = np.maximum(2, np.ceil(length / spacing).astype(int) + 1)
+        local = np.repeat(np.arange(len(group)), n)
+        first = np.repeat(np.cumsum(n) - n, n)
+        t = (np.arange(n.sum()) - first) / np.repeat(n - 1, n)
+        k = np.arange(degree + 1)
+        coeff = np.array([math.comb(degree, i) for i in k], float)
+        basis = coeff * t[:, None] ** k * (1 - t[:, None]) ** (degree - k)
+        points.append(np.einsum("mk,mkj->mj", basis, ctrl[local]))
+        owners.append(group[local])
+    owner = np.concatenate(owners)
+    order = np.argsort(owner, kind="stable")
+    return np.concatenate(points)[order], owner[order]
