@@ -43,8 +43,14 @@ def test_everything_in_the_ufo_reaches_the_model(rich_ufo):
     assert [s.kind for s in closed.segments] == ["line", "cubic", "quadratic", "line"]
     assert closed.nodes[2].type == NodeType.SMOOTH
     assert not open_.closed and open_.nodes[0].pos == (100.5, 800.25)
-    assert (a.anchors[0].name, a.anchors[0].x, a.anchors[0].y) == ("top", 550, 1400)
+    assert (a.anchors[0].name, a.anchors[0].x, a.anchors[0].y, a.anchors[0].color) == (
+        "top",
+        550,
+        1400,
+        "0,0,1,1",
+    )
     assert (a.guidelines[0].y, a.guidelines[0].angle, a.guidelines[0].name) == (250, 0, "bar")
+    assert a.guidelines[0].color == "1,0,0,1"
     assert a.image.file_name == "sketch.png" and a.image.transform == (2, 0, 0, 2, 10, 20)
     assert a.image.color == "1,0,0,0.5"
     assert [c.base for c in font.glyphs["aacute"].components] == ["a", "o"]
@@ -205,3 +211,99 @@ def test_broken_plist_names_the_file(rich_ufo):
 def test_saving_into_a_missing_folder(tmp_path):
     with pytest.raises(GlyphsmithError, match="does not exist"):
         write_font(read_font_with(designed_glyph(), tmp_path), tmp_path / "no" / "x.ufo")
+
+
+def spline_glyph() -> Glyph:
+    contour = Contour(
+        [Node(0, 0), Node(100, 100, NodeType.SMOOTH), Node(200, 0), Node(100, -50)],
+        [
+            Segment(SegmentKind.CONIC, [(0, 100)], {"weight": 0.5**0.5}),
+            Segment(SegmentKind.RATIONAL_CUBIC, [], {"v": 2.0, "w": 4.0}),
+            Segment(),
+            Segment(SegmentKind.RATIONAL_CUBIC),
+        ],
+        params={"continuity": "c1", "tangents": "catmull_rom"},
+    )
+    return Glyph("s", width=300, contours=[contour])
+
+
+def test_conic_and_rational_cubic_round_trip_while_others_see_cubics(tmp_path):
+    read_font_with(spline_glyph(), tmp_path)
+    other = ufoLib2.Font.open(tmp_path / "d.ufo")["s"]
+    assert {p.segmentType for p in other.contours[0]} <= {"line", "curve", None}
+    assert len(other.contours[0]) > 4
+    warnings: list[str] = []
+    assert read_font(tmp_path / "d.ufo", warnings).glyphs["s"] == spline_glyph() and warnings == []
+
+
+def test_edited_spline_glyph_falls_back_to_its_cubics(tmp_path):
+    read_font_with(spline_glyph(), tmp_path)
+    other = ufoLib2.Font.open(tmp_path / "d.ufo")
+    other["s"].contours[0].points[1].y += 3
+    other.save()
+    warnings: list[str] = []
+    glyph = read_font(tmp_path / "d.ufo", warnings).glyphs["s"]
+    assert "changed by another editor" in warnings[0]
+    assert {s.kind for s in glyph.contours[0].segments} == {SegmentKind.CUBIC, SegmentKind.LINE}
+
+
+PLIST = '<?xml version="1.0" encoding="UTF-8"?>\n<plist version="1.0">{}</plist>\n'
+
+UFO2_GLIF = """<?xml version="1.0" encoding="UTF-8"?>
+<glyph name="a" format="1">
+  <advance width="500"/>
+  <unicode hex="0061"/>
+  <outline>
+    <contour><point x="250" y="700" type="move" name="top"/></contour>
+    <contour>
+      <point x="0" y="0" type="line"/><point x="500" y="0" type="line"/><point x="250" y="600" type="line"/>
+    </contour>
+  </outline>
+</glyph>
+"""
+
+
+def test_ufo2_opens_through_ufolib_conversion(tmp_path):
+    """UFO 2: format 1 glyphs whose single named points are anchors, kerning groups named @MMK_."""
+    ufo2 = tmp_path / "old.ufo"
+    (ufo2 / "glyphs").mkdir(parents=True)
+    (ufo2 / "metainfo.plist").write_text(
+        PLIST.format(
+            "<dict><key>creator</key><string>x</string><key>formatVersion</key><integer>2</integer></dict>"
+        )
+    )
+    (ufo2 / "fontinfo.plist").write_text(
+        PLIST.format("<dict><key>familyName</key><string>Old</string></dict>")
+    )
+    (ufo2 / "groups.plist").write_text(
+        PLIST.format("<dict><key>@MMK_L_a</key><array><string>a</string></array></dict>")
+    )
+    (ufo2 / "kerning.plist").write_text(
+        PLIST.format("<dict><key>@MMK_L_a</key><dict><key>a</key><integer>-5</integer></dict></dict>")
+    )
+    (ufo2 / "glyphs" / "contents.plist").write_text(
+        PLIST.format("<dict><key>a</key><string>a.glif</string></dict>")
+    )
+    (ufo2 / "glyphs" / "a.glif").write_text(UFO2_GLIF)
+    font = read_font(ufo2)
+    a = font.glyphs["a"]
+    assert font.info.family_name == "Old" and a.width == 500 and a.unicodes == [0x61]
+    assert [(x.name, x.x, x.y) for x in a.anchors] == [("top", 250, 700)] and len(a.contours) == 1
+    assert font.groups["public.kern1.a"] == ["a"] and font.kerning == {("public.kern1.a", "a"): -5}
+
+
+def test_other_layers_are_reported_as_not_kept(rich_ufo):
+    source = ufoLib2.Font.open(rich_ufo)
+    source.newLayer("public.background").newGlyph("a")
+    source.save(overwrite=True)
+    warnings: list[str] = []
+    read_font(rich_ufo, warnings)
+    assert warnings == [f"{rich_ufo}: layers other than the default are not kept: public.background"]
+
+
+def test_background_image_opacity_is_kept(rich_ufo, tmp_path):
+    font = read_font(rich_ufo)
+    font.glyphs["a"].image.opacity = 0.4
+    write_font(font, tmp_path / "o.ufo")
+    again = read_font(tmp_path / "o.ufo")
+    assert again.glyphs["a"].image.opacity == 0.4 and again.glyphs["a"].lib == font.glyphs["a"].lib
