@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from core.io import open_font
 from core.io.export import DEFAULT_MAX_ERROR, build_font, format_for
-from core.io.ufo import read_font as open_font
 
 HELP = "build an OTF (CFF), TTF or WOFF2 font from a UFO, OTF or TTF"
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from core.io import open_font
 from core.io.export.check import ERROR, check_font
-from core.io.ufo import read_font as open_font
 
 HELP = "check a font's outlines (open contours, direction, self-intersections, extrema, ...)"
 

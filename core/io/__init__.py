@@ -1,4 +1,5 @@
-"""Font files in and out of the model: UFO sources (``ufo``), OTF/TTF import (``binary``).
+"""Font files in and out of the model: UFO sources (``ufo``), OTF/TTF import (``binary``), OTF/TTF/WOFF2
+export (``export``).
 
 ``open_font`` and ``save_font`` pick the reader or writer by the file's extension; readers and writers raise
 GlyphsmithError naming the file for what they cannot do, and readers report what they could not keep as
@@ -15,7 +16,8 @@ from core.model import Font
 
 BINARY = (".otf", ".ttf", ".woff", ".woff2")
 READABLE = (".ufo", *BINARY)
-WRITABLE = (".ufo",)
+BUILDABLE = (".otf", ".ttf", ".woff2")
+WRITABLE = (".ufo", *BUILDABLE)
 
 
 def open_font(path: str | os.PathLike, warnings: list[str] | None = None) -> Font:
@@ -47,9 +49,20 @@ def check_writable(path: str | os.PathLike) -> None:
         )
 
 
-def save_font(font: Font, path: str | os.PathLike) -> None:
-    """Write the font in the format named by the extension; the one place where output formats are chosen."""
+def save_font(font: Font, path: str | os.PathLike, warnings: list[str] | None = None) -> None:
+    """Write the font in the format named by the extension; the one place where output formats are chosen.
+
+    Binary fonts are built by ``core.io.export.build_font`` with its defaults; what the build had to
+    change or drop is appended to ``warnings``.
+    """
     check_writable(path)
+    if Path(path).suffix.lower() in BUILDABLE:
+        from core.io.export import build_font
+
+        report = build_font(font, path)
+        if warnings is not None:
+            warnings.extend(report.warnings)
+        return
     from core.io.ufo import write_font
 
     write_font(font, path)

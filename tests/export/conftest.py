@@ -5,13 +5,13 @@ opentype-sanitizer wheel's ots-sanitize) accepts it, FreeType loads it and rende
 glyph with an outline puts ink on the bitmap.
 """
 
+import ctypes
 import io
 from types import SimpleNamespace
 
 import freetype
 import ots
 import pytest
-from fontTools.pens.boundsPen import ControlBoundsPen
 from fontTools.ttLib import TTFont
 
 from core.model import Component, Contour, Font, FontInfo, Glyph, Node, Segment, SegmentKind
@@ -76,22 +76,27 @@ def _sfnt_bytes(path) -> bytes:
     return buf.getvalue()
 
 
+def _ink(bitmap) -> bool:
+    """Whether a rendered FreeType bitmap has any non-zero pixel (read in one piece through ctypes)."""
+    size = bitmap.rows * abs(bitmap.pitch)
+    return size > 0 and any(ctypes.string_at(bitmap._FT_Bitmap.buffer, size))
+
+
 def validate(path) -> TTFont:
-    """Assert OTS accepts the font and FreeType renders every glyph; return the font opened by fontTools."""
+    """Assert OTS accepts the font and FreeType renders every glyph, putting ink on the bitmap of each glyph
+    with contours; return the font opened by fontTools."""
     result = ots.sanitize(str(path), "/dev/null", capture_output=True)
     assert result.returncode == 0, result.stderr.decode() + result.stdout.decode()
     tt = TTFont(path)
     face = freetype.Face(io.BytesIO(_sfnt_bytes(path)))
     face.set_pixel_sizes(0, 64)
-    glyph_set = tt.getGlyphSet()
     order = tt.getGlyphOrder()
     assert face.num_glyphs == len(order)
     for gid, name in enumerate(order):
-        face.load_glyph(gid, freetype.FT_LOAD_RENDER | freetype.FT_LOAD_NO_HINTING)
-        pen = ControlBoundsPen(glyph_set)
-        glyph_set[name].draw(pen)
-        if pen.bounds is not None:
-            assert any(face.glyph.bitmap.buffer), f"glyph {name!r} rendered no ink"
+        face.load_glyph(gid, freetype.FT_LOAD_NO_HINTING)
+        has_outline = face.glyph.outline.n_contours > 0
+        face.glyph.render(freetype.FT_RENDER_MODE_NORMAL)
+        assert _ink(face.glyph.bitmap) or not has_outline, f"glyph {name!r} rendered no ink"
     return tt
 
 

@@ -210,7 +210,11 @@ def mac_style(info: FontInfo, family: str) -> int:
 def os2_values(info: FontInfo, family: str, m: Metrics, y_min: float, y_max: float) -> dict:
     """OS/2 version 4 fields; win ascent/descent cover the font's bounding box so nothing is clipped."""
     bold, italic = _style_flags(info, family)
-    selection = int(italic) | int(bold) << 5 | int(not (bold or italic)) << 6 | 1 << 7
+    # UFO openTypeOS2Selection states bits 1-4 and 7-9; without it, USE_TYPO_METRICS (7) is set, since the
+    # typo metrics above are the ones meant for line spacing.
+    stated = info.extra.get("openTypeOS2Selection")
+    extra_bits = sum(1 << b for b in stated if b not in (0, 5, 6)) if stated is not None else 1 << 7
+    selection = int(italic) | int(bold) << 5 | int(not (bold or italic)) << 6 | extra_bits
     fs_type = sum(1 << bit for bit in info.extra.get("openTypeOS2Type", []))
     upem = m.units_per_em
     thickness = _extra_int(info, "postscriptUnderlineThickness", 0.05 * upem)
