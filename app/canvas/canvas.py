@@ -22,10 +22,10 @@ from app.canvas.selection import Selection
 from app.canvas.shape_handles import ShapeHandle, shape_handles
 from app.commands import GlyphEdit
 from app.document import FontDocument
-from app.outline import glyph_path
 from core.model import Glyph, NodeType, SegmentKind
 
 HIT_PIXELS = 6.0
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".gif", ".tif", ".tiff", ".webp")
 ZOOM_RANGE = (0.02, 64.0)
 COMB_SAMPLES = 24
 COMB_PIXELS = 60.0  # length of the longest comb tooth on screen
@@ -46,6 +46,7 @@ class GlyphCanvas(QWidget):
     viewChanged = pyqtSignal()  # zoom or pan
     readoutChanged = pyqtSignal(str)  # a live value while dragging (e.g. "v = 3.40")
     geometryChanged = pyqtSignal()  # the glyph changed live, during a drag
+    imageDropped = pyqtSignal(str)  # an image file was dropped on the canvas
 
     def __init__(self, doc: FontDocument, glyph: Glyph, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -71,6 +72,7 @@ class GlyphCanvas(QWidget):
         self.setMouseTracking(True)
         self.setMinimumSize(320, 240)
         self.setAttribute(Qt.WidgetAttribute.WA_OpaquePaintEvent)
+        self.setAcceptDrops(True)
         doc.glyphChanged.connect(self._glyph_changed)
         doc.infoChanged.connect(self.update)
 
@@ -312,6 +314,21 @@ class GlyphCanvas(QWidget):
         with self.edit("Nudge"):
             PointMover(self.glyph, self.selection).move_by(dx, dy)
 
+    def _dropped_image(self, event) -> str | None:
+        urls = event.mimeData().urls() if event.mimeData().hasUrls() else []
+        local = [u.toLocalFile() for u in urls if u.isLocalFile()]
+        return local[0] if local and local[0].lower().endswith(IMAGE_SUFFIXES) else None
+
+    def dragEnterEvent(self, event) -> None:
+        if self._dropped_image(event):
+            event.acceptProposedAction()
+
+    def dropEvent(self, event) -> None:
+        path = self._dropped_image(event)
+        if path:
+            event.acceptProposedAction()
+            self.imageDropped.emit(path)
+
     def showEvent(self, event) -> None:
         if not self._fitted:
             self.fit()
@@ -403,9 +420,7 @@ class GlyphCanvas(QWidget):
         for component in self.glyph.components:
             if component.base in self.doc.font.glyphs:
                 a, b, c, d, e, f = component.transform
-                components.addPath(
-                    QTransform(a, b, c, d, e, f).map(glyph_path(self.doc.font, component.base))
-                )
+                components.addPath(QTransform(a, b, c, d, e, f).map(self.doc.outlines.path(component.base)))
         if self.show_preview:
             painter.setPen(Qt.PenStyle.NoPen)
             painter.setBrush(QColor(0, 0, 0))

@@ -10,11 +10,13 @@ from PyQt6.QtGui import QAction, QCloseEvent, QKeySequence
 from PyQt6.QtWidgets import QApplication, QFileDialog, QInputDialog, QMainWindow, QMessageBox
 
 from app.autosave import Autosaver
+from app.background import IMAGE_FILTER
 from app.commands import AddGlyphs, DeleteGlyphs, EditFontInfo, RenameGlyph
+from app.dialogs.batch_import import import_images
 from app.dialogs.export import ExportDialog
 from app.dialogs.font_info import FontInfoDialog
 from app.document import FontDocument, new_font
-from app.outline import OutlineCache
+from app.preview import PreviewPanel
 from app.recent import add_recent_file, clear_recent_files, recent_files
 from app.shortcuts import set_shortcut
 from app.windows.glyph_grid import GlyphGrid
@@ -53,8 +55,9 @@ class FontWindow(QMainWindow):
     def __init__(self, doc: FontDocument, parent=None) -> None:
         super().__init__(parent)
         self.doc = doc
-        self.outlines = OutlineCache(doc)
-        self.grid = GlyphGrid(doc, self.outlines, self)
+        self.grid = GlyphGrid(doc, doc.outlines, self)
+        self.preview = PreviewPanel(doc, self)
+        self.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, self.preview)
         self.setCentralWidget(self.grid)
         self.glyph_windows: dict[int, GlyphWindow] = {}
         self.grid.glyphActivated.connect(self.open_glyph)
@@ -87,6 +90,7 @@ class FontWindow(QMainWindow):
         self.recent_menu = file.addMenu("Open &Recent")
         self.recent_menu.aboutToShow.connect(self._fill_recent_menu)
         self._action(file, "&Import OpenType…", self.import_dialog, "Ctrl+Shift+I")
+        self._action(file, "Import &Images…", self.import_images_dialog, "Ctrl+Alt+Shift+I")
         file.addSeparator()
         self._action(file, "&Save", self.save, QKeySequence.StandardKey.Save)
         self._action(file, "Save &As…", self.save_as, QKeySequence.StandardKey.SaveAs)
@@ -140,6 +144,15 @@ class FontWindow(QMainWindow):
         name, _ = QFileDialog.getOpenFileName(self, "Import OpenType Font", "", BINARY_FILTER)
         if name:
             self.open_path(Path(name))
+
+    def import_images_dialog(self) -> None:
+        names, _ = QFileDialog.getOpenFileNames(self, "Import Images", "", IMAGE_FILTER)
+        if names:
+            imported, failures = import_images(self, self.doc, [Path(n) for n in names])
+            message = f"Imported {len(imported)} of {len(names)} images."
+            if failures:
+                QMessageBox.warning(self, "Import Images", message + "\n" + "\n".join(failures))
+            self.statusBar().showMessage(message)
 
     def _fill_recent_menu(self) -> None:
         self.recent_menu.clear()
