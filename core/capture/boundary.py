@@ -133,13 +133,11 @@ def _crossing_positions(f: np.ndarray, ids: np.ndarray, w: int, n_h: int, area: 
     r2 = np.where(vertical, r + 1, r)
     c2 = np.where(vertical, c, c + 1)
     fa, fb = f[r, c], f[r2, c2]
-    if area:
-        # a box-filtered (anti-aliased) step edge: the ink between the two centres, ca + cb with c = f + 0.5
-        # around the 0.5 level, puts the edge 0.5 - (fa + fb) from a paper centre exactly, where linear
-        # interpolation of the coverage is off by up to a fifth of a pixel
-        t = np.clip(np.where(fa > 0, 0.5 + (fa + fb), 0.5 - (fa + fb)), 0.0, 1.0)
-    else:
-        t = fa / (fa - fb)
+    # area: a box-filtered (anti-aliased) step edge. The ink between the two centres, ca + cb with c = f + 0.5
+    # around the 0.5 level, puts the edge 0.5 - (fa + fb) from a paper centre exactly, where linear
+    # interpolation of the coverage is off by up to a fifth of a pixel.
+    sum_ab = fa + fb
+    t = np.clip(np.where(fa > 0, 0.5 + sum_ab, 0.5 - sum_ab), 0.0, 1.0) if area else fa / (fa - fb)
     # padded index -> image pixel frame: padded centre (r, c) is image centre (c - 0.5, r - 0.5)
     x = c - 0.5 + t * (c2 - c)
     y = r - 0.5 + t * (r2 - r)
