@@ -29,7 +29,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     fmt = format_for(args.output)
-    font = open_font(args.font)
+    warnings: list[str] = []
+    font = open_font(args.font, warnings)
+    for warning in warnings:
+        print(f"warning: {warning}", file=sys.stderr)
     report = build_font(font, args.output, fmt, keep_overlaps=args.keep_overlaps, max_error=args.max_error)
     for warning in report.warnings:
         print(f"warning: {warning}", file=sys.stderr)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from core.io import open_font
@@ -16,7 +17,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    font = open_font(args.font)
+    warnings: list[str] = []
+    font = open_font(args.font, warnings)
+    for warning in warnings:
+        print(f"warning: {warning}", file=sys.stderr)
     truetype = Path(args.font).suffix.lower() == ".ttf"
     problems = check_font(font, truetype=truetype)
     errors = sum(p.severity == ERROR for p in problems)

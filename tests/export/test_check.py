@@ -103,3 +103,20 @@ def test_cli_build_writes_a_valid_font(tmp_path, capsys, font, validate_font):
         validate_font(out)
     assert cli.main(["build", str(tmp_path / "T.ufo"), "-o", str(tmp_path / "T.pdf")]) == 2
     assert "unknown font format" in capsys.readouterr().err
+
+
+def test_cli_checks_binary_fonts_with_their_convention(tmp_path, capsys, font):
+    from core.io.export import build_font
+
+    for ext in ("otf", "ttf"):
+        path = build_font(font, tmp_path / f"T.{ext}").path
+        assert cli.main(["check", str(path)]) == 0
+        out = capsys.readouterr().out
+        assert "0 errors" in out and "wrong direction" not in out
+
+
+def test_convert_writes_binary_fonts_through_build_font(tmp_path, capsys, font, validate_font):
+    write_font(font, tmp_path / "T.ufo")
+    assert cli.main(["convert", str(tmp_path / "T.ufo"), "-o", str(tmp_path / "T.ttf")]) == 0
+    assert "warning: glyph '.notdef' missing; generated" in capsys.readouterr().err
+    assert "glyf" in validate_font(tmp_path / "T.ttf")
