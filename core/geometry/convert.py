@@ -47,7 +47,7 @@ def _convert(curves: Sequence, max_error: float, degree: int, cubic_route=None) 
             for i, pts in zip(idx[exact], raised, strict=True):
                 results[i] = ([pts], 0.0)
             idx, ctrl = idx[rational], ctrl[rational]
-        elif n == 3 and cubic_route is not None:
+        elif n == 3 and cubic_route is not None and not rational.all():
             poly = ~rational
             _check_floor(ctrl[poly], tol)
             converted = cubic_route(list(ctrl[poly, :, :2] / ctrl[poly, :, 2:]), tol)

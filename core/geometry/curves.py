@@ -215,31 +215,46 @@ class BernsteinCurve:
         return float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1])
 
     # --- distance ---------------------------------------------------------------------------------
-    def foot_points(self, points) -> tuple[np.ndarray, np.ndarray]:
+    def foot_points(self, points, samples: int | None = None) -> tuple[np.ndarray, np.ndarray]:
         """For each point (Q, 2): the parameter of the nearest curve point and the distance to it.
 
-        A dense sample picks the basin, then Newton steps on (x(t) - p)·x'(t) = 0 refine it; the result is
-        never worse than the best sample or either end point.
+        The distances to ``samples`` curve points (default 24n + 9) have local minima; from the best three,
+        safeguarded Newton steps on (x(t) - p)·x'(t) = 0 within the neighbouring samples find the true
+        minima, and the least wins. The result is never worse than the best sample (end points included).
         """
         q = np.atleast_2d(np.asarray(points, dtype=float))
-        if q.shape[1] != 2 or not np.all(np.isfinite(q)):
+        if q.ndim != 2 or q.shape[1] != 2 or not np.all(np.isfinite(q)):
             raise ValueError("query points must be finite with shape (Q, 2)")
-        grid = np.linspace(0.0, 1.0, 24 * self.degree + 9)
-        samples = self.point(grid)
-        d2 = ((q[:, None, :] - samples[None, :, :]) ** 2).sum(axis=2)
-        best = np.argmin(d2, axis=1)
-        t_best, d_best = grid[best], np.sqrt(d2[np.arange(len(q)), best])
-        t = t_best.copy()
-        for _ in range(6):
+        grid = np.linspace(0.0, 1.0, samples or 24 * self.degree + 9)
+        on = self.point(grid)
+        d2 = ((q[:, None, :] - on[None, :, :]) ** 2).sum(axis=2)
+        padded = np.pad(d2, ((0, 0), (1, 1)), constant_values=np.inf)
+        local = np.where((d2 < padded[:, :-2]) & (d2 <= padded[:, 2:]), d2, np.inf)
+        local[np.arange(len(q)), np.argmin(d2, axis=1)] = -1.0  # the best sample always competes
+        k = min(3, len(grid))
+        j = np.argpartition(local, k - 1, axis=1)[:, :k]
+        valid = np.isfinite(local[np.arange(len(q))[:, None], j])
+        t = grid[j]
+        lo, hi = grid[np.maximum(j - 1, 0)], grid[np.minimum(j + 1, len(grid) - 1)]
+        target = np.broadcast_to(q[:, None, :], j.shape + (2,))
+        for _ in range(14):
+            # safeguarded Newton on g = (x - p)·x' inside the bracket around the sample (rtsafe)
             x, d1, dd = bernstein.evaluate(self._h, t, 2)
-            r = x - q
-            g = (r * d1).sum(axis=1)
-            h = (d1 * d1).sum(axis=1) + (r * dd).sum(axis=1)
-            step = np.where(h > 0, g / np.where(h > 0, h, 1.0), 0.0)
-            t = np.clip(t - step, 0.0, 1.0)
-        dist = np.hypot(*(self.point(t) - q).T)
-        better = dist < d_best
-        return np.where(better, t, t_best), np.where(better, dist, d_best)
+            r = x - target
+            g = (r * d1).sum(axis=2)
+            h = (d1 * d1).sum(axis=2) + (r * dd).sum(axis=2)
+            lo, hi = np.where(g < 0, t, lo), np.where(g > 0, t, hi)
+            newton = t - g / np.where(h > 0, h, 1.0)
+            inside = (h > 0) & (newton >= lo) & (newton <= hi)
+            t = np.where(inside, newton, (lo + hi) / 2)
+        (x,) = bernstein.evaluate(self._h, t, 0)
+        dist = np.where(valid, np.hypot(*(x - target).transpose(2, 0, 1)), np.inf)
+        sample = np.sqrt(d2[np.arange(len(q))[:, None], j])
+        t = np.where(dist < sample, t, grid[j])
+        dist = np.minimum(dist, np.where(valid, sample, np.inf))
+        pick = np.argmin(dist, axis=1)
+        rows = np.arange(len(q))
+        return t[rows, pick], dist[rows, pick]
 
     def nearest(self, p) -> tuple[float, float]:
         """(t, distance) of the curve point closest to p."""
