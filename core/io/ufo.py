@@ -17,7 +17,6 @@ import math
 import os
 import shutil
 import tempfile
-import warnings as _warnings
 from collections.abc import Mapping
 from enum import IntEnum
 from pathlib import Path
@@ -30,7 +29,7 @@ from fontTools.misc.transform import Transform
 from fontTools.ufoLib import fontInfoAttributesVersion3
 from fontTools.ufoLib.errors import UFOLibError
 
-from core.errors import GlyphsmithError, GlyphsmithWarning
+from core.errors import GlyphsmithError, deliver_warnings, one_line
 from core.model import Anchor, Contour, Font, FontInfo, Glyph, Guideline, ImageRef, Node, Segment
 from core.model.contour import NodeType, SegmentKind
 from core.model.pens import IMPLIED_NODE, SPLINE_KINDS, ModelPointPen, PenPoint, contour_points, draw_points
@@ -76,12 +75,8 @@ def read_font(path: str | os.PathLike, warnings: list[str] | None = None) -> Fon
         messages: list[str] = []
         font = _font_from_ufo(source, messages)
     except READ_ERRORS as exc:
-        raise GlyphsmithError(f"{path}: not a readable UFO: {_one_line(exc)}") from exc
-    for message in messages:
-        if warnings is None:
-            _warnings.warn(f"{path}: {message}", GlyphsmithWarning, stacklevel=2)
-        else:
-            warnings.append(f"{path}: {message}")
+        raise GlyphsmithError(f"{path}: not a readable UFO: {one_line(exc)}") from exc
+    deliver_warnings([f"{path}: {m}" for m in messages], warnings)
     return font
 
 
@@ -91,13 +86,13 @@ def write_font(font: Font, path: str | os.PathLike) -> None:
     try:
         source = _font_to_ufo(font)
     except (ValueError, TypeError, AttributeError) as exc:
-        raise GlyphsmithError(f"{path}: cannot write this font: {_one_line(exc)}") from exc
+        raise GlyphsmithError(f"{path}: cannot write this font: {one_line(exc)}") from exc
     if not path.parent.is_dir():
         raise GlyphsmithError(f"{path}: the folder {path.parent} does not exist")
     try:
         _save_atomically(source, path)
     except (OSError, UFOLibError) as exc:
-        raise GlyphsmithError(f"{path}: cannot write: {_one_line(exc)}") from exc
+        raise GlyphsmithError(f"{path}: cannot write: {one_line(exc)}") from exc
 
 
 def _save_atomically(source: ufoLib2.Font, path: Path) -> None:
@@ -119,10 +114,6 @@ def _save_atomically(source: ufoLib2.Font, path: Path) -> None:
         shutil.rmtree(tmp, ignore_errors=True)
 
 
-def _one_line(exc: BaseException) -> str:
-    return " ".join(str(exc).split()) or type(exc).__name__
-
-
 # ---- reading ---------------------------------------------------------------------------------------
 
 
@@ -131,6 +122,9 @@ def _font_from_ufo(source: ufoLib2.Font, messages: list[str]) -> Font:
     order = lib.pop(GLYPH_ORDER_KEY, None)
     layer = source.layers.defaultLayer
     glyphs = {g.name: _glyph_from_ufo(g, messages) for g in layer}
+    others = [other.name for other in source.layers if other is not layer]
+    if others:
+        messages.append(f"layers other than the default are not kept: {', '.join(others)}")
     return Font(
         info=_info_from_ufo(source.info),
         glyphs=glyphs,
@@ -188,7 +182,7 @@ def _glyph_from_ufo(source: ufo.Glyph, messages: list[str]) -> Glyph:
         width=source.width,
         contours=contours,
         components=pen.components,
-        anchors=[Anchor(a.name or "", a.x, a.y) for a in source.anchors],
+        anchors=[Anchor(a.name or "", a.x, a.y, a.color) for a in source.anchors],
         guidelines=[_guideline_from_ufo(g) for g in source.guidelines],
         image=image,
         note=source.note,
@@ -200,7 +194,7 @@ def _glyph_from_ufo(source: ufo.Glyph, messages: list[str]) -> Glyph:
 def _guideline_from_ufo(g: ufo.Guideline) -> Guideline:
     """UFO guidelines with only x are vertical, with only y horizontal; the model always has all three."""
     angle = g.angle if g.angle is not None else (90.0 if g.y is None else 0.0)
-    return Guideline(g.x or 0.0, g.y or 0.0, angle, g.name)
+    return Guideline(g.x or 0.0, g.y or 0.0, angle, g.name, g.color)
 
 
 def _stored_contours(
@@ -210,9 +204,9 @@ def _stored_contours(
     try:
         contours = [_contour_from_lib(c) for c in stored]
         drawn = [contour_points(c) for c in contours]
-    except (ValueError, TypeError, KeyError, IndexError) as exc:
+    except (ValueError, TypeError, KeyError, IndexError, AttributeError) as exc:
         messages.append(
-            f"glyph {source.name!r}: unreadable {LIB_KEY} data ({_one_line(exc)}); "
+            f"glyph {source.name!r}: unreadable {LIB_KEY} data ({one_line(exc)}); "
             "using the points in the file"
         )
         return from_points
@@ -240,18 +234,31 @@ def _same_points(a: list[list[PenPoint]], b: list[list[PenPoint]]) -> bool:
 
 
 def _contour_from_lib(data: Mapping[str, Any]) -> Contour:
-    nodes = [Node(float(x), float(y), NodeType(t)) for x, y, t in data["nodes"]]
+    nodes = [Node(_number(x), _number(y), NodeType(t)) for x, y, t in data["nodes"]]
     segments = [
         Segment(
             SegmentKind(s["kind"]),
-            [(float(x), float(y)) for x, y in s.get("handles", [])],
-            {k: float(v) for k, v in s.get("params", {}).items()},
+            [(_number(x), _number(y)) for x, y in s.get("handles", [])],
+            _params(s.get("params", {})),
         )
         for s in data["segments"]
     ]
-    return Contour(
-        nodes, segments, bool(data["closed"]), {k: str(v) for k, v in data.get("params", {}).items()}
-    )
+    return Contour(nodes, segments, bool(data["closed"]), _params(data.get("params", {})))
+
+
+def _number(value: Any) -> float:
+    """A coordinate as stored (int or float, so that it is written back the same)."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ValueError(f"coordinate {value!r} is not a number")
+    return value
+
+
+def _params(data: Mapping[str, Any]) -> dict[str, Any]:
+    """Shape parameters and scheme settings: names to numbers or strings (core.splines.parameters)."""
+    for key, value in data.items():
+        if not isinstance(key, str) or isinstance(value, bool) or not isinstance(value, int | float | str):
+            raise ValueError(f"parameter {key!r}={value!r} is neither a number nor a string")
+    return dict(data)
 
 
 # ---- writing ---------------------------------------------------------------------------------------
@@ -287,9 +294,9 @@ def _glyph_to_ufo(glyph: Glyph, target: ufo.Glyph) -> None:
     target.height = glyph.height
     draw_points(glyph, target.getPointPen())
     for a in glyph.anchors:
-        target.appendAnchor(ufo.Anchor(a.x, a.y, a.name or None))
+        target.appendAnchor(ufo.Anchor(a.x, a.y, a.name or None, a.color))
     for g in glyph.guidelines:
-        target.appendGuideline(ufo.Guideline(x=g.x, y=g.y, angle=g.angle, name=g.name))
+        target.appendGuideline(ufo.Guideline(x=g.x, y=g.y, angle=g.angle, name=g.name, color=g.color))
     if glyph.image is not None:
         target.image = ufo.Image(glyph.image.file_name, Transform(*glyph.image.transform), glyph.image.color)
     target.note = glyph.note

@@ -3,9 +3,9 @@
 The point-pen form is the primary one because it carries each node's smooth flag; ``draw_glyph`` into a
 segment pen goes through fontTools' PointToSegmentPen, and reading from a segment pen goes through
 SegmentToPointPen (which guesses smooth flags from collinear handles). Lines, cubics and quadratics map one to
-one onto pen segments. Conic and rational cubic segments have no pen equivalent: they are drawn as their
-cubic approximation (``spline_cubics``), with the joins between the cubic pieces as extra smooth on-curve
-points.
+one onto pen segments. The other kinds (conic, rational cubic, ...) have no pen equivalent: they are drawn
+as their cubic approximation (``spline_cubics``), with the joins between the cubic pieces as extra smooth
+on-curve points.
 
 A TrueType contour made only of off-curve points becomes one node at the implied on-curve point between its
 last and first off-curve points, with a single quadratic segment through all of them, marked by
@@ -27,20 +27,29 @@ from core.model.glyph import Component, Glyph
 # Contour params key marking a node that stands for TrueType's implied on-curve point (see module doc).
 IMPLIED_NODE = "implied_node"
 
-SPLINE_KINDS = frozenset({SegmentKind.CONIC, SegmentKind.RATIONAL_CUBIC})
+_POINT_TYPES = {SegmentKind.LINE: "line", SegmentKind.CUBIC: "curve", SegmentKind.QUADRATIC: "qcurve"}
 
-# Largest distance, in font units, between a conic or rational cubic segment and the cubics drawn for it.
+# Segment kinds with no pen equivalent (conic, rational cubic, A-spline...): drawn by way of spline_cubics.
+SPLINE_KINDS = frozenset(SegmentKind) - frozenset(_POINT_TYPES)
+
+# Largest distance, in font units, between a SPLINE_KINDS segment and the cubics drawn for it.
 CUBIC_MAX_ERROR = 0.01
 
 # A point as a point pen sees it: position, segment type (None for off-curve), smooth flag.
 PenPoint = tuple[Point, str | None, bool]
 
-_POINT_TYPES = {SegmentKind.LINE: "line", SegmentKind.CUBIC: "curve", SegmentKind.QUADRATIC: "qcurve"}
-
 
 def draw_glyph(glyph: Glyph, pen: Any) -> None:
     """Draw the glyph's contours and components into a fontTools segment pen."""
-    draw_points(glyph, PointToSegmentPen(pen))
+    adapter = PointToSegmentPen(pen)
+    for contour in glyph.contours:
+        if contour.closed and len(contour.nodes) == 1 and contour.segments[0].kind == SegmentKind.LINE:
+            pen.moveTo(contour.nodes[0].pos)  # a closed lone point, which the adapter would draw open
+            pen.closePath()
+        else:
+            draw_contour_points(contour, adapter)
+    for component in glyph.components:
+        pen.addComponent(component.base, component.transform)
 
 
 def draw_points(glyph: Glyph, point_pen: Any) -> None:
@@ -90,20 +99,19 @@ def contour_points(contour: Contour) -> list[PenPoint]:
 
 
 def spline_cubics(contour: Contour) -> dict[int, list[Any]]:
-    """Cubic pieces (arrays of 4 points) for each conic and rational cubic segment of the contour.
+    """Cubic pieces (arrays of 4 points) for each SPLINE_KINDS segment of the contour, by segment index.
 
     This is the one place where segment kinds without a pen equivalent become drawable: the spline engine
-    (core.splines) builds the contour's curves and each curve approximates itself by cubics within
-    CUBIC_MAX_ERROR (core.geometry's ``to_cubics``).
+    (core.splines) builds the contour's curves and core.geometry approximates them by cubics within
+    CUBIC_MAX_ERROR, all of the contour's curves in one batch.
     """
+    from core.geometry import curves_to_cubics
     from core.splines import build_contour
 
     curves = build_contour(contour)
-    return {
-        i: curves[i].to_cubics(CUBIC_MAX_ERROR)[0]
-        for i, seg in enumerate(contour.segments)
-        if seg.kind in SPLINE_KINDS
-    }
+    indices = [i for i, seg in enumerate(contour.segments) if seg.kind in SPLINE_KINDS]
+    converted = curves_to_cubics([curves[i] for i in indices], CUBIC_MAX_ERROR)
+    return {i: pieces for i, (pieces, _error) in zip(indices, converted, strict=True)}
 
 
 def _pt(p: Sequence[float]) -> Point:
@@ -165,7 +173,7 @@ class ModelPointPen(AbstractPointPen):
         self._points = None
 
     def addComponent(self, baseGlyphName: str, transformation: Any, identifier: str | None = None, **kw):
-        self.components.append(Component(baseGlyphName, tuple(float(v) for v in transformation)))
+        self.components.append(Component(baseGlyphName, tuple(transformation)))
 
 
 class ModelPen(SegmentToPointPen):

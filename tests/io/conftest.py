@@ -1,7 +1,9 @@
-"""A UFO that uses every part of the format Glyphsmith promises to keep, written by ufoLib2 directly."""
+"""Fonts for the I/O tests: a UFO that uses every part of the format Glyphsmith promises to keep (written by
+ufoLib2 directly), and the real fonts of the round-trip tests (Debian fonts-dejavu-core, fonts-texgyre)."""
 
 import struct
 import zlib
+from pathlib import Path
 
 import pytest
 import ufoLib2
@@ -59,8 +61,8 @@ def rich_ufo(tmp_path):
     pen.addPoint((100.5, 800.25), "move")
     pen.addPoint((200, 900), "line")
     pen.endPath()
-    a.appendAnchor({"name": "top", "x": 550, "y": 1400})
-    a.appendGuideline({"y": 250, "name": "bar"})
+    a.appendAnchor({"name": "top", "x": 550, "y": 1400, "color": "0,0,1,1"})
+    a.appendGuideline({"y": 250, "name": "bar", "color": "1,0,0,1"})
     a.image = ufo.Image("sketch.png", Transform(2, 0, 0, 2, 10, 20), "1,0,0,0.5")
     a.note = "needs work"
     a.lib["com.example.flag"] = True
@@ -90,3 +92,47 @@ def rich_ufo(tmp_path):
     path = tmp_path / "Rich.ufo"
     font.save(path)
     return path
+
+
+DEJAVU = Path("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
+TEXGYRE_DIRS = [
+    Path("/usr/share/texmf/fonts/opentype/public/tex-gyre"),
+    Path("/usr/share/fonts/opentype/texgyre"),
+]
+
+
+@pytest.fixture(scope="session")
+def dejavu() -> Path:
+    if not DEJAVU.exists():
+        pytest.skip(f"{DEJAVU} missing (Debian package fonts-dejavu-core)")
+    return DEJAVU
+
+
+@pytest.fixture(scope="session")
+def texgyre_cff() -> Path:
+    for folder in TEXGYRE_DIRS:
+        if (folder / "texgyreheros-regular.otf").exists():
+            return folder / "texgyreheros-regular.otf"
+    pytest.skip("texgyreheros-regular.otf missing (Debian package fonts-texgyre)")
+
+
+@pytest.fixture(scope="session")
+def dejavu_import(dejavu):
+    """DejaVu Sans imported once for the session, with the import's warnings; tests that change the font
+    work on a copy."""
+    from core.io.binary import import_font
+
+    warnings: list[str] = []
+    return import_font(dejavu, warnings), warnings
+
+
+@pytest.fixture(scope="session")
+def dejavu_font(dejavu_import):
+    return dejavu_import[0]
+
+
+@pytest.fixture(scope="session")
+def heros_font(texgyre_cff):
+    from core.io.binary import import_font
+
+    return import_font(texgyre_cff, [])

@@ -42,13 +42,15 @@ def make_corners(indices, strengths) -> Corners:
     return Corners(indices[order], strengths[order])
 
 
-def offset_indices(n: int, offsets: np.ndarray, closed: bool) -> tuple[np.ndarray, np.ndarray]:
-    """Index table idx[i, j] = i + offsets[j] for every point i, and a mask of the entries that exist.
+def offset_indices(n: int, offsets, closed: bool, rows=None) -> tuple[np.ndarray, np.ndarray]:
+    """Index table idx[r, j] = rows[r] + offsets[j] (rows: every point by default), and a mask of the
+    entries that exist.
 
     Closed boundaries wrap modulo n; on open ones entries that fall off either end are masked out (their
     index is clipped so that the table can still be used for gathering).
     """
-    raw = np.arange(n)[:, None] + np.asarray(offsets, dtype=int)[None, :]
+    rows = np.arange(n) if rows is None else np.asarray(rows, dtype=int)
+    raw = rows[:, None] + np.asarray(offsets, dtype=int)[None, :]
     if closed:
         return raw % n, np.ones(raw.shape, dtype=bool)
     valid = (raw >= 0) & (raw < n)
@@ -88,14 +90,26 @@ def window(i: int, reach: int, n: int, closed: bool) -> np.ndarray:
     return w % n if closed else w[(w >= 0) & (w < n)]
 
 
+def plateau(score: np.ndarray, i: int, closed: bool) -> tuple[int, int]:
+    """First and last index (unwrapped, lo <= i <= hi) of the run of equal scores around i."""
+    n = len(score)
+    lo = hi = i
+    while hi - lo < n - 1 and (closed or lo > 0) and score[(lo - 1) % n] == score[i]:
+        lo -= 1
+    while hi - lo < n - 1 and (closed or hi < n - 1) and score[(hi + 1) % n] == score[i]:
+        hi += 1
+    return lo, hi
+
+
 def suppress_non_maxima(
     strengths: np.ndarray, candidates, reach, closed: bool, ties: str = "first"
 ) -> np.ndarray:
     """The candidates whose strength beats every other candidate's within `reach` points on each side.
 
     `reach` is one number or one per point (RJ73 and Teh-Chin use each point's region of support).
-    `ties`: "first" keeps the lower index of equal strengths, "keep" keeps all of them (>=), "drop" keeps
-    none of them (a strict >, as RJ73 states it).
+    `ties`: "first" keeps the lower index of equal strengths, "keep" keeps all of them (>=), "plateau"
+    treats a run of equal neighbours as one maximum, kept at its middle, that must beat every other point
+    strictly (RJ73's ">", which would otherwise drop both points of a symmetric two-point corner).
     """
     n = len(strengths)
     candidates = np.asarray(candidates, dtype=int)
@@ -109,6 +123,12 @@ def suppress_non_maxima(
     keep = []
     for i in candidates:
         w = window(int(i), int(reach[i]), n, closed)
+        if ties == "plateau":
+            lo, hi = plateau(score, int(i), closed)
+            if i != (lo + hi) // 2 % n:
+                continue
+            run = np.arange(lo, hi + 1) % n
+            w = w[~np.isin(w, run)]
         best = score[w].max() if len(w) else -np.inf
         if score[i] > best or (ties == "keep" and score[i] == best):
             keep.append(i)
