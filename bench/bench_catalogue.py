@@ -15,7 +15,7 @@ import time
 import cv2
 import numpy as np
 
-from core.capture.corners import DETECTORS, detect_corners
+from core.capture.corners import BOOK_DETECTORS, detect_corners
 from core.capture.measures import approximation_error
 from core.capture.polygon import fewest_vertices, optimal_ise_curve, optimal_polygon
 from core.capture.polygon.chaincode import shape
@@ -261,7 +261,7 @@ the median time (ms) on the 480-point square.
     )
     print("| detector | chromosome | semicircle | " + " | ".join(tests) + " | disc | ms |")
     print("|---|---|---|" + "---|" * len(tests) + "---|---|")
-    for method in DETECTORS:
+    for method in BOOK_DETECTORS:
         cells = [str(len(detect_corners(shape(n), method))) for n in ("chromosome", "semicircle")]
         for boundary, truth in shapes.values():
             found = boundary[detect_corners(boundary, method).indices]
@@ -313,7 +313,7 @@ alpha_max = 150; RJ73 and RW75 have no limit but answer the staircase of digitiz
     )
     print("| detector | " + " | ".join(f"{a} deg" for a in angles) + " |")
     print("|---|" + "---|" * len(angles))
-    for method in DETECTORS:
+    for method in BOOK_DETECTORS:
         cells = []
         for theta in angles:
             v = triangle(theta)

@@ -16,7 +16,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from core.capture.corners import DETECTORS
+from core.capture.corners import BOOK_DETECTORS
 
 ROOT = Path(__file__).resolve().parent.parent
 CHARS = "ABEGHKMORSVWaefgkmnorsxy2358"
@@ -56,7 +56,7 @@ def main() -> int:
         print("skipped: the trace benchmark or core.capture.trace is not available\n")
         return 0
     command = f"{glyphsmith()} trace {{inputs}} --out-dir {{outdir}} --format svg"
-    tracers = [f"twoscale={command}"] + [f"{m}={command} --corners {m}" for m in DETECTORS]
+    tracers = [f"twoscale={command}"] + [f"{m}={command} --corners {m}" for m in BOOK_DETECTORS]
     args = [sys.executable, str(bench), "--font", "DejaVuSans.ttf", "--ppem", "150", "--chars", CHARS]
     for tracer in tracers:
         args += ["--tracer", tracer]

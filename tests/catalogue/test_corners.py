@@ -5,12 +5,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from core.capture.corners import DETECTORS, detect_corners
+from core.capture.corners import BOOK_DETECTORS, detect_corners
 from core.capture.polygon.chaincode import shape
 
 from .conftest import isosceles, raster_polygon, sampled_polygon
 
-METHODS = sorted(DETECTORS)
+METHODS = sorted(BOOK_DETECTORS)
 # RJ73 and RW75 have no threshold (Sarfraz §11.3.1): every local maximum of the k-cosine is a corner, so
 # the staircase of a digitized slanted edge gives false corners. They are held to axis-aligned shapes.
 AXIS_ALIGNED_ONLY = {name: {"square", "marching-squares square"} for name in ("rj73", "rw75")}

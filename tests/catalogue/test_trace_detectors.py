@@ -6,7 +6,7 @@ import cv2
 import numpy as np
 import pytest
 
-from core.capture.corners import DETECTORS
+from core.capture.corners import BOOK_DETECTORS
 from core.capture.options import CaptureOptions
 from core.capture.trace import trace_pieces
 
@@ -20,7 +20,7 @@ def l_image():
     return img
 
 
-@pytest.mark.parametrize("method", sorted(DETECTORS))
+@pytest.mark.parametrize("method", sorted(BOOK_DETECTORS))
 def test_each_detector_traces_the_corners_of_an_l(method, l_image):
     contours, _ = trace_pieces(l_image, dataclasses.replace(CaptureOptions(), corner_method=method))
     assert len(contours) == 1

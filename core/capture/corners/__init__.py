@@ -1,7 +1,9 @@
 """Corner detectors on one interface (Sarfraz ch.11): a boundary in, corner indices and strengths out.
 
 `detect_corners(points, method, closed, **params)` runs the detector registered under `method` in
-`DETECTORS`; every detector takes the book's parameters as keyword arguments with the book's defaults.
+`DETECTORS`. `BOOK_DETECTORS` names the seven of the book's catalogue, which take the book's parameters
+as keyword arguments with the book's defaults (tests/catalogue holds them to the same properties); other
+areas may register their own detectors beside them.
 """
 
 import inspect
@@ -27,6 +29,9 @@ DETECTORS: dict[str, Callable[..., Corners]] = {
 }
 
 
+BOOK_DETECTORS = ("sam06", "ms06", "cs99", "bt87", "fd77", "rw75", "rj73")
+
+
 def detect_corners(points, method: str = "sam06", closed: bool = True, **params) -> Corners:
     """Corners of an ordered boundary ((N, 2) integer chain points or sub-pixel floats).
 
@@ -48,4 +53,4 @@ def detect_corners(points, method: str = "sam06", closed: bool = True, **params)
     return detector(boundary, closed=closed, **params)
 
 
-__all__ = ["DETECTORS", "Corners", "detect_corners"]
+__all__ = ["BOOK_DETECTORS", "DETECTORS", "Corners", "detect_corners"]
