@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
+from core.io import open_font
 from core.io.export.check import ERROR, check_font
-from core.io.ufo import read_font as open_font
 
 HELP = "check a font's outlines (open contours, direction, self-intersections, extrema, ...)"
 
@@ -16,7 +17,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    font = open_font(args.font)
+    warnings: list[str] = []
+    font = open_font(args.font, warnings)
+    for warning in warnings:
+        print(f"warning: {warning}", file=sys.stderr)
     truetype = Path(args.font).suffix.lower() == ".ttf"
     problems = check_font(font, truetype=truetype)
     errors = sum(p.severity == ERROR for p in problems)
