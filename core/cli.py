@@ -19,6 +19,7 @@ SUBCOMMANDS: dict[str, str] = {
     "info": "core.commands.info",
     "build": "core.commands.build",
     "check": "core.commands.check",
+    "svg": "core.commands.svg",
     "trace": "core.commands.trace",
 }
 

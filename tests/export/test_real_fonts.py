@@ -15,6 +15,7 @@ from fontTools.ttLib import TTFont
 
 from core.io import open_font
 from core.io.export import build_font
+from core.io.export.check import check_font
 from core.io.export.fidelity import font_deviation, outline_distance
 from core.io.export.outlines import remove_overlaps, split_contours
 from core.io.ufo import read_font, write_font
@@ -52,13 +53,16 @@ def builds(tmp_path_factory):
 
 
 def latin(model):
-    """The model's glyphs for MEASURED code points (and .notdef): a font of its own."""
+    """The model's glyphs for MEASURED code points (and .notdef, and the components they use)."""
     keep = {n for n, g in model.glyphs.items() if n == ".notdef" or set(g.unicodes) & set(MEASURED)}
+    keep |= {c.base for n in keep for c in model.glyphs[n].components}
     copy = model.copy()
     copy.glyphs = {n: g for n, g in copy.glyphs.items() if n in keep}
     copy.glyph_order = [n for n in copy.glyph_order if n in keep]
     copy.kerning = {pair: v for pair, v in copy.kerning.items() if set(pair) <= keep}
     copy.groups = {}
+    for glyph in copy.glyphs.values():
+        glyph.components = [c for c in glyph.components if c.base in keep]
     return copy
 
 
@@ -84,6 +88,13 @@ def test_built_fonts_are_valid_and_within_the_stated_error(builds, validate_font
     assert deviation[worst] <= report.error_bound + per_1000(model, SLACK), (
         f"U+{worst:04X}: {deviation[worst]}"
     )
+    built = latin(open_font(report.path, []))
+    turned = [
+        p
+        for p in check_font(built, truetype=fmt == "ttf")
+        if "direction" in p.message or "same way" in p.message
+    ]
+    assert turned == []
 
 
 def test_dejavu_rebuilt_keeps_glyphs_cmap_metrics_and_outlines(builds):

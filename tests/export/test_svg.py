@@ -51,3 +51,18 @@ def test_missing_characters_show_the_notdef_box(font):
     root = ET.fromstring(text_svg(font, "\u4e00"))
     (path,) = root.iterfind("svg:g/svg:defs/svg:path", NS)
     assert path.get("d").count("Z") == 2  # the generated .notdef: a box and its counter
+
+
+def test_cli_writes_glyph_and_text_svgs(font, tmp_path, capsys):
+    from core import cli
+    from core.io.ufo import write_font
+
+    write_font(font, tmp_path / "T.ufo")
+    ufo = str(tmp_path / "T.ufo")
+    assert cli.main(["svg", ufo, "--glyph", "O", "-o", str(tmp_path / "O.svg"), "--size", "50"]) == 0
+    assert ET.parse(tmp_path / "O.svg").getroot().get("height") == "50"
+    assert cli.main(["svg", ufo, "--text", "AV\\nH", "-o", str(tmp_path / "t.svg")]) == 0
+    assert len(list(ET.parse(tmp_path / "t.svg").getroot().iterfind("svg:g/svg:use", NS))) == 3
+    assert cli.main(["svg", ufo, "--glyph", "nothere", "-o", str(tmp_path / "x.svg")]) == 2
+    assert "no glyph named 'nothere'" in capsys.readouterr().err
+    assert not (tmp_path / "x.svg").exists()
