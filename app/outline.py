@@ -22,6 +22,22 @@ TOLERANCE = 0.1  # font units
 MAX_COMPONENT_DEPTH = 8
 
 
+def append_polyline(path: QPainterPath, points) -> None:
+    """Continue ``path`` through the points after the first (where the path already is)."""
+    for x, y in points[1:]:
+        path.lineTo(x, y)
+
+
+def append_bezier(path: QPainterPath, c) -> None:
+    """Continue ``path`` along a polynomial Bézier of degree 1 to 3 given by its control points."""
+    if len(c) == 2:
+        path.lineTo(c[1][0], c[1][1])
+    elif len(c) == 3:
+        path.quadTo(c[1][0], c[1][1], c[2][0], c[2][1])
+    else:
+        path.cubicTo(c[1][0], c[1][1], c[2][0], c[2][1], c[3][0], c[3][1])
+
+
 def curves_path(path: QPainterPath, curves: list, closed: bool) -> None:
     """Append one contour's curves to ``path``."""
     curves = [piece for curve in curves for piece in pieces_of(curve)]  # TrueType runs: their pieces
@@ -33,16 +49,9 @@ def curves_path(path: QPainterPath, curves: list, closed: bool) -> None:
     path.moveTo(float(start[0]), float(start[1]))
     for i, curve in enumerate(curves):
         if i in polylines:
-            for x, y in polylines[i][1:]:
-                path.lineTo(x, y)
-            continue
-        c = curve.points
-        if len(c) == 2:
-            path.lineTo(c[1][0], c[1][1])
-        elif len(c) == 3:
-            path.quadTo(c[1][0], c[1][1], c[2][0], c[2][1])
+            append_polyline(path, polylines[i])
         else:
-            path.cubicTo(c[1][0], c[1][1], c[2][0], c[2][1], c[3][0], c[3][1])
+            append_bezier(path, curve.points)
     if closed:
         path.closeSubpath()
 

@@ -17,6 +17,7 @@ from PyQt6.QtCore import Qt
 from PyQt6.QtGui import QPainterPath
 
 from app.canvas.shape_handles import ShapeHandle, segment_knobs
+from app.outline import append_bezier, append_polyline
 from core.geometry import Line, curves_to_cubics, flatten_curves
 from core.geometry.chain import pieces_of
 from core.model import Contour, Glyph
@@ -188,16 +189,12 @@ class GlyphScene:
         path.moveTo(contour.nodes[0].x, contour.nodes[0].y)
         for kind, data in (item for drawing in self.drawings[ci] for item in drawing):
             if kind == "polyline":
-                for x, y in data[1:]:
-                    path.lineTo(x, y)
-                continue
-            for c in [data.points] if kind == "exact" else data:
-                if len(c) == 2:
-                    path.lineTo(c[1][0], c[1][1])
-                elif len(c) == 3:
-                    path.quadTo(c[1][0], c[1][1], c[2][0], c[2][1])
-                else:
-                    path.cubicTo(c[1][0], c[1][1], c[2][0], c[2][1], c[3][0], c[3][1])
+                append_polyline(path, data)
+            elif kind == "exact":
+                append_bezier(path, data.points)
+            else:
+                for cubic in data:
+                    append_bezier(path, cubic)
         if contour.closed:
             path.closeSubpath()
         return path
