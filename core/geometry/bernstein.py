@@ -53,8 +53,17 @@ def parameters(t) -> tuple[np.ndarray, bool]:
 
 def basis(n: int, t: np.ndarray) -> np.ndarray:
     """Bernstein polynomials B_i^n(t) (Farin (4.1)) as an array of shape t.shape + (n+1,)."""
-    out = np.empty(t.shape + (n + 1,))
     mt = 1.0 - t
+    if n <= 3:  # the common degrees, written out: half the numpy calls
+        if n == 0:
+            return np.ones(t.shape + (1,))
+        if n == 1:
+            return np.stack([mt, t], axis=-1)
+        t2, m2 = t * t, mt * mt
+        if n == 2:
+            return np.stack([m2, 2 * t * mt, t2], axis=-1)
+        return np.stack([m2 * mt, 3 * t * m2, 3 * t2 * mt, t2 * t], axis=-1)
+    out = np.empty(t.shape + (n + 1,))
     tp, mp = [np.ones_like(t)], [np.ones_like(t)]
     for _ in range(n):
         tp.append(tp[-1] * t)

@@ -27,8 +27,13 @@ MAX_PIECES = 4096
 RELATIVE_FLOOR = 1e-9  # a tolerance below this fraction of the curve size is lost in rounding
 
 
+def _dot(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Row-wise dot product of 2-vectors (elementwise: much cheaper than a reduction on small arrays)."""
+    return u[..., 0] * v[..., 0] + u[..., 1] * v[..., 1]
+
+
 def _norm(v: np.ndarray) -> np.ndarray:
-    return np.sqrt((v * v).sum(axis=-1))
+    return np.hypot(v[..., 0], v[..., 1])
 
 
 def _cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
@@ -74,8 +79,8 @@ class Pieces:
         """One Newton step of the foot parameters s on the approximants; returns (s, |x - c(s)|)."""
         c, c1, c2 = bernstein.polynomial(cp, s, 2)
         r = c - self.x
-        g = (r * c1).sum(axis=2)
-        h = (c1 * c1).sum(axis=2) + (r * c2).sum(axis=2)
+        g = _dot(r, c1)
+        h = _dot(c1, c1) + _dot(r, c2)
         step = np.where(h > 0, g / np.where(h > 0, h, 1.0), 0.0)
         return np.clip(s - step, 0.0, 1.0), _norm(r)
 
@@ -98,8 +103,8 @@ class Pieces:
             x, d1, d2 = bernstein.evaluate(self.rows, t, 2)
             r = x - y
             back = np.minimum(back, _norm(r))
-            g = (r * d1).sum(axis=2)
-            h = (d1 * d1).sum(axis=2) + (r * d2).sum(axis=2)
+            g = _dot(r, d1)
+            h = _dot(d1, d1) + _dot(r, d2)
             step = np.where(h > 0, g / np.where(h > 0, h, 1.0), 0.0)
             t = np.clip(t - step, lo, hi)
         (x,) = bernstein.evaluate(self.rows, t, 0)
@@ -143,10 +148,10 @@ def fit_cubic(pc: Pieces) -> tuple[np.ndarray, np.ndarray]:
     rest -= (b[..., 2] + b[..., 3])[..., None] * pc.p1[:, None]
     alpha, beta = _solve2(
         (b[..., 1] ** 2).sum(axis=1),
-        -(b[..., 1] * b[..., 2]).sum(axis=1) * (pc.t0 * pc.t1).sum(axis=1),
+        -(b[..., 1] * b[..., 2]).sum(axis=1) * _dot(pc.t0, pc.t1),
         (b[..., 2] ** 2).sum(axis=1),
-        (b[..., 1] * (rest * pc.t0[:, None]).sum(axis=2)).sum(axis=1),
-        -(b[..., 2] * (rest * pc.t1[:, None]).sum(axis=2)).sum(axis=1),
+        (b[..., 1] * _dot(rest, pc.t0[:, None])).sum(axis=1),
+        -(b[..., 2] * _dot(rest, pc.t1[:, None])).sum(axis=1),
         (third, third),
     )
     alpha, beta = np.clip(alpha, 0.0, limit), np.clip(beta, 0.0, limit)
@@ -156,10 +161,10 @@ def fit_cubic(pc: Pieces) -> tuple[np.ndarray, np.ndarray]:
         c, c1 = bernstein.polynomial(cp, s, 1)
         speed = np.maximum(_norm(c1), 1e-300)
         normal = np.stack([-c1[..., 1], c1[..., 0]], axis=2) / speed[..., None]
-        r = ((c - pc.x) * normal).sum(axis=2)
+        r = _dot(c - pc.x, normal)
         b = bernstein.basis(3, s)
-        j1 = b[..., 1] * (normal * pc.t0[:, None]).sum(axis=2)
-        j2 = -b[..., 2] * (normal * pc.t1[:, None]).sum(axis=2)
+        j1 = b[..., 1] * _dot(normal, pc.t0[:, None])
+        j2 = -b[..., 2] * _dot(normal, pc.t1[:, None])
         zero = np.zeros(len(alpha))
         a11, a22 = (j1 * j1).sum(axis=1), (j2 * j2).sum(axis=1)
         damp = 1e-3 * (a11 + a22)
@@ -231,14 +236,17 @@ def fit_curves(ctrl: np.ndarray, tol: float, degree: int) -> list[tuple[list[np.
         a = np.concatenate([breaks[i][:-1] for i in active])
         b = np.concatenate([breaks[i][1:] for i in active])
         cp, err = fitter(Pieces(ctrl, cidx, a, b))
+        starts = np.cumsum(counts) - counts
+        worst = np.maximum.reduceat(err, starts)
         still = []
-        offset = 0
-        for i, n in zip(active, counts, strict=True):
+        for i, n, offset, w in zip(active, counts, starts.tolist(), worst.tolist(), strict=True):
+            if n == 1 and w <= tol:  # the usual case: one piece is enough
+                best[i] = ([cp[offset]], w, 1)
+                continue
             e = err[offset : offset + n]
             piece_cp = cp[offset : offset + n]
-            offset += n
-            if e.max() <= tol:
-                best[i] = (list(piece_cp), float(e.max()), n)
+            if w <= tol:
+                best[i] = (list(piece_cp), w, n)
                 if n - 1 <= failed[i]:
                     continue
                 guess = len(_equalise(breaks[i], e, tol, order)) - 1
