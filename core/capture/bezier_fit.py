@@ -67,9 +67,10 @@ def _solve(px, py, t, p0, p3, d0, d3):
         b[i] = rhs_of[bi][0] * ei[0] + rhs_of[bi][1] * ei[1]
         for j, (bj, ej) in enumerate(unknowns):
             a[i, j] = gram[(bi, bj)] * (ei[0] * ej[0] + ei[1] * ej[1])
-    try:
-        sol = np.linalg.solve(a, b)
-    except np.linalg.LinAlgError:
+    det = a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0] if k == 2 else 0.0
+    if k == 2 and abs(det) > 1e-12:  # both tangents fixed (the common case): Cramer's rule
+        sol = ((b[0] * a[1, 1] - a[0, 1] * b[1]) / det, (a[0, 0] * b[1] - a[1, 0] * b[0]) / det)
+    else:
         sol = np.linalg.lstsq(a, b, rcond=None)[0]
     chord = float(np.hypot(p3[0] - p0[0], p3[1] - p0[1]))
     if d0 is not None:

@@ -11,7 +11,6 @@ import numpy as np
 from core.capture.binarize import Binary, binarize
 from core.capture.boundary import Boundary, trace_boundaries
 from core.capture.corners import detect_corners
-from core.capture.corners.twoscale import twoscale
 from core.capture.fit import FitSettings, Piece, fit_boundary
 from core.capture.load import load_image
 from core.capture.options import DEFAULT_OPTIONS, FITTERS, CaptureOptions
@@ -50,12 +49,12 @@ def settings_for(boundaries: list[Boundary], graded: bool, options: CaptureOptio
 
 
 def detect(points: np.ndarray, settings: FitSettings, options: CaptureOptions) -> np.ndarray:
-    """Corner indices of one boundary by the chosen detector (twoscale gets the feature scale and angle)."""
+    """Corner indices of one boundary by the chosen detector (twoscale gets the feature scale, the angle and
+    the noise tolerance; the book's detectors run with the book's defaults)."""
+    params = {}
     if options.corner_method == "twoscale":
-        return twoscale(
-            points, scale=settings.scale, angle=options.corner_angle, tolerance=settings.tolerance
-        ).indices
-    return detect_corners(points, method=options.corner_method).indices
+        params = {"scale": settings.scale, "angle": options.corner_angle, "tolerance": settings.tolerance}
+    return detect_corners(points, method=options.corner_method, **params).indices
 
 
 def fit(

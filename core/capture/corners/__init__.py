@@ -17,6 +17,7 @@ from core.capture.corners.ms06 import ms06
 from core.capture.corners.rj73 import rj73
 from core.capture.corners.rw75 import rw75
 from core.capture.corners.sam06 import sam06
+from core.capture.corners.twoscale import twoscale
 
 DETECTORS: dict[str, Callable[..., Corners]] = {
     "sam06": sam06,
@@ -26,6 +27,7 @@ DETECTORS: dict[str, Callable[..., Corners]] = {
     "fd77": fd77,
     "rw75": rw75,
     "rj73": rj73,
+    "twoscale": twoscale,  # capture's own, for sub-pixel boundaries
 }
 
 
