@@ -16,7 +16,7 @@ from fontTools.feaLib.error import FeatureLibError
 from fontTools.fontBuilder import FontBuilder
 from fontTools.pens.ttGlyphPen import TTGlyphPen
 from PyQt6.QtCore import QObject, QRectF, Qt, QTimer, pyqtSignal
-from PyQt6.QtGui import QColor, QPainter
+from PyQt6.QtGui import QColor, QPainter, QPainterPath
 from PyQt6.QtWidgets import QDockWidget, QLineEdit, QVBoxLayout, QWidget
 
 from core.model import Font
@@ -166,10 +166,22 @@ class PreviewLine(QWidget):
                 painter.translate(x + dx, dy)
                 painter.drawPath(self.doc.outlines.path(name))
                 painter.restore()
-            elif name == ".notdef":
-                painter.drawRect(QRectF(x + 50, 0, max(advance - 100, 10), info.cap_height))
+            elif name == ".notdef":  # the conventional empty box
+                box = QRectF(x + 50, 0, max(advance - 100, 60), info.cap_height)
+                frame = QPainterPath()
+                frame.addRect(box)
+                frame.addRect(box.adjusted(30, 30, -30, -30))
+                painter.drawPath(frame)
             x += advance
         painter.end()
+
+
+def default_text(font: Font) -> str:
+    """The usual proofing word when the font has its letters, else the characters the font has."""
+    have = {chr(c) for g in font.glyphs.values() for c in g.unicodes if c > 0x20}
+    if set(DEFAULT_TEXT.replace(" ", "")) <= have:
+        return DEFAULT_TEXT
+    return "".join(sorted(have, key=lambda ch: (not ch.isalpha(), not ch.isupper(), ch)))[:40] or DEFAULT_TEXT
 
 
 class PreviewPanel(QDockWidget):
@@ -180,8 +192,9 @@ class PreviewPanel(QDockWidget):
         self.setObjectName("preview")
         body = QWidget()
         layout = QVBoxLayout(body)
-        self.field = QLineEdit(DEFAULT_TEXT)
         self.line = PreviewLine(doc)
+        self.line.set_text(default_text(doc.font))
+        self.field = QLineEdit(self.line.text)
         self.field.textChanged.connect(self.line.set_text)
         layout.addWidget(self.field)
         layout.addWidget(self.line, 1)
