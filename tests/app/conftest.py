@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 from PyQt6.QtCore import QPoint, QPointF, QSettings, Qt
-from PyQt6.QtGui import QWheelEvent
+from PyQt6.QtGui import QImage, QWheelEvent
 from PyQt6.QtWidgets import QApplication
 
 from app.application import application
@@ -114,6 +115,22 @@ class UI:
 
     def redo(self, window) -> None:
         self.qtbot.keyClick(window.canvas, Qt.Key.Key_Z, CTRL | SHIFT)
+
+
+def ink_fraction(image: QImage) -> float:
+    """Share of pixels that differ from the most common (background) colour."""
+    image = image.convertToFormat(QImage.Format.Format_RGB32)
+    ptr = image.constBits()
+    ptr.setsize(image.sizeInBytes())
+    pixels = np.frombuffer(ptr, dtype=np.uint32).reshape(image.height(), image.bytesPerLine() // 4)
+    _values, counts = np.unique(pixels, return_counts=True)
+    return 1.0 - float(counts.max()) / pixels.size
+
+
+@pytest.fixture
+def ink():
+    """ink_fraction, for tests that check an image is not blank."""
+    return ink_fraction
 
 
 @pytest.fixture

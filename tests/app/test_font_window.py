@@ -13,19 +13,6 @@ from app.windows.font_window import FontWindow
 from app.windows.glyph_grid import LABEL_HEIGHT
 
 
-def ink_fraction(image: QImage) -> float:
-    """Share of pixels that differ clearly from the most common (background) colour."""
-    image = image.convertToFormat(QImage.Format.Format_RGB32)
-    ptr = image.constBits()
-    ptr.setsize(image.sizeInBytes())
-    import numpy as np
-
-    pixels = np.frombuffer(ptr, dtype=np.uint32).reshape(image.height(), image.bytesPerLine() // 4)
-    values, counts = np.unique(pixels, return_counts=True)
-    background = values[np.argmax(counts)]
-    return float(np.mean(pixels != background))
-
-
 def test_new_font_grid_has_a_cell_per_glyph(qtbot):
     window = FontWindow(FontDocument(new_font()))
     qtbot.addWidget(window)
@@ -37,7 +24,7 @@ def test_new_font_grid_has_a_cell_per_glyph(qtbot):
     assert "Untitled" in window.windowTitle()
 
 
-def test_main_window_renders_to_a_png_that_is_not_blank(qtbot, tmp_path):
+def test_main_window_renders_to_a_png_that_is_not_blank(qtbot, tmp_path, ink):
     window = first_window(None)
     qtbot.addWidget(window)
     window.show()
@@ -46,7 +33,7 @@ def test_main_window_renders_to_a_png_that_is_not_blank(qtbot, tmp_path):
     assert window.grab().save(str(target))
     image = QImage(str(target))
     assert image.width() >= 600 and image.height() >= 400
-    assert ink_fraction(image) > 0.02
+    assert ink(image) > 0.02
 
 
 def click_cell(qtbot, window: FontWindow, name: str) -> None:
@@ -114,7 +101,7 @@ def test_delete_rename_add_glyphs_with_keys_and_undo_each(qtbot, font_window):
     assert font.glyph_order == new_font().glyph_order
 
 
-def test_double_click_opens_the_glyph_and_edits_redraw_its_cell(qtbot, font_window):
+def test_double_click_opens_the_glyph_and_edits_redraw_its_cell(qtbot, font_window, ink):
     grid = font_window.grid
     index = grid.model().index(grid.model().names.index("A"))
     centre = grid.visualRect(index).center()
@@ -131,4 +118,4 @@ def test_double_click_opens_the_glyph_and_edits_redraw_its_cell(qtbot, font_wind
         qtbot.mouseClick(canvas, Qt.MouseButton.LeftButton, pos=canvas.to_screen(x, y).toPoint())
     assert len(font_window.doc.font.glyphs["A"].contours) == 1
     drawn = grid.viewport().grab(outline_box).toImage()
-    assert ink_fraction(drawn) > ink_fraction(blank) + 0.05
+    assert ink(drawn) > ink(blank) + 0.05

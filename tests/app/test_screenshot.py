@@ -7,13 +7,9 @@ from PyQt6.QtGui import QImage
 from app.screenshot import take_screenshots
 
 
-def test_screenshots_show_the_windows(tmp_path):
+def test_screenshots_show_the_windows(tmp_path, ink):
     font_png, glyph_png = take_screenshots(tmp_path)
-    for path, minimum in ((font_png, 0.03), (glyph_png, 0.1)):
+    for path, minimum in ((font_png, 0.15), (glyph_png, 0.25)):
         image = QImage(str(path))
         assert image.width() >= 800 and image.height() >= 600
-        sampled = [
-            image.pixelColor(x, y) for x in range(0, image.width(), 7) for y in range(0, image.height(), 7)
-        ]
-        drawn = sum(c.lightness() < 200 for c in sampled) / len(sampled)
-        assert drawn > minimum
+        assert ink(image) > minimum
