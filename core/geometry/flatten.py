@@ -20,6 +20,8 @@ from core.geometry.chain import CurveChain, pieces_of
 # Refuse to produce more than this many points for one call: the tolerance is absurd for the size.
 MAX_POINTS = 2_000_000
 RATIONAL_PIECES = 4
+SPLIT_ABOVE = 64  # a piece asking for more chords than this is halved (see _refine)
+MAX_HALVINGS = 30
 
 
 def _max_norm(v: np.ndarray) -> np.ndarray:
@@ -59,56 +61,85 @@ def check_tolerance(tolerance: float) -> float:
     return tol
 
 
+def _refine(owner, start, width, ctrl, tol):
+    """Halve the pieces whose bound asks for more than SPLIT_ABOVE chords, up to MAX_HALVINGS times.
+
+    Uniform chords suit a piece whose |x''| is about even; where it is not (a heavy weight, a nearly
+    retracted handle) halving isolates the fast part, so the rest needs far fewer points.
+    """
+    chords = segment_counts(ctrl, tol)
+    split = chords > SPLIT_ABOVE
+    if not split.any():  # the usual case: pieces of a curve are already in order
+        order = np.argsort(owner, kind="stable")
+        return owner[order], ctrl[order], chords[order]
+    for _ in range(MAX_HALVINGS):
+        if not split.any():
+            break
+        halves = bernstein.pieces(ctrl[split], 2)
+        keep = ~split
+        half = width[split] / 2
+        owner = np.concatenate([owner[keep], np.repeat(owner[split], 2)])
+        start = np.concatenate([start[keep], np.column_stack([start[split], start[split] + half]).ravel()])
+        width = np.concatenate([width[keep], np.repeat(half, 2)])
+        ctrl = np.concatenate([ctrl[keep], halves])
+        chords = np.concatenate([chords[keep], segment_counts(halves, tol)])
+        split = chords > SPLIT_ABOVE
+    order = np.lexsort((start, owner))
+    return owner[order], ctrl[order], chords[order]
+
+
 def _batched(curves: Sequence, tolerance: float) -> tuple[np.ndarray, np.ndarray]:
     """All polylines concatenated (in curve order) and the number of points of each.
 
     Rational curves are cut into RATIONAL_PIECES equal-parameter pieces first, each with its own bound:
-    the pieces' weights are closer to equal, which makes the bound tighter (about 1.4 times the
-    points that the true max|x''| of each piece would need, instead of up to 5 times).
+    the pieces' weights are closer to equal, which makes the bound tighter (about 1.4 times the points
+    that the true max|x''| of each piece would need, instead of up to 5 times). Pieces still needing
+    many chords are halved further (``_refine``).
     """
     tol = check_tolerance(tolerance)
     hs = [c.homogeneous for c in curves]
     by_size: dict[int, list[int]] = {}
     for i, h in enumerate(hs):
         by_size.setdefault(len(h), []).append(i)
-    # units: (curves, stacked control points, chords per unit (curves, k))
-    units = []
-    counts = np.ones(len(curves), dtype=np.int64)
+    units = []  # (owner curve per piece, control points, chords per piece), pieces in curve order
     for size, idx in by_size.items():
         members = np.array(idx)
         ctrl = np.stack([hs[i] for i in idx])
         if size == 2:
-            units.append((members, ctrl, np.ones((len(idx), 1), dtype=np.int64)))
+            units.append((members, ctrl, np.ones(len(idx), dtype=np.int64)))
             continue
         w = ctrl[:, :, 2]
         rational = w.max(axis=1) - w.min(axis=1) > 1e-14 * w.max(axis=1)
+        poly, k = ~rational, RATIONAL_PIECES
+        owner = np.concatenate([members[poly], np.repeat(members[rational], k)])
+        start = np.concatenate([np.zeros(poly.sum()), np.tile(np.arange(k) / k, rational.sum())])
+        width = np.concatenate([np.ones(poly.sum()), np.full(k * rational.sum(), 1.0 / k)])
         if rational.any():
-            k = RATIONAL_PIECES
-            split = bernstein.pieces(ctrl[rational], k)
-            units.append((members[rational], split, segment_counts(split, tol).reshape(-1, k)))
-            members, ctrl = members[~rational], ctrl[~rational]
-        if len(members):
-            units.append((members, ctrl, segment_counts(ctrl, tol)[:, None]))
-    for members, _, chords in units:
-        counts[members] += chords.sum(axis=1)
+            ctrl = np.concatenate([ctrl[poly], bernstein.pieces(ctrl[rational], k)])
+        units.append(_refine(owner, start, width, ctrl, tol))
+    counts = 1 + sum(np.bincount(owner, weights=chords, minlength=len(curves)) for owner, _, chords in units)
+    counts = counts.astype(np.int64)
     total = int(counts.sum())
     if total > MAX_POINTS:
         raise ValueError(f"tolerance {tol:g} needs {total} points for curves this large; use a larger one")
     offsets = np.cumsum(counts) - counts
     out = np.empty((total, 2))
-    for members, ctrl, chords in units:
-        # each unit's chords start after those of its curve's earlier units
-        first = (offsets[members][:, None] + np.cumsum(chords, axis=1) - chords).ravel()
-        m = chords.ravel()
-        end = ctrl[chords.shape[1] - 1 :: chords.shape[1], -1]
-        out[offsets[members] + counts[members] - 1] = end[:, :2] / end[:, 2:]
+    for owner, ctrl, chords in units:
+        # each piece's chords start after those of its curve's earlier pieces
+        before = np.cumsum(chords) - chords
+        _, first = np.unique(owner, return_index=True)
+        base = np.repeat(before[first], np.diff(np.append(first, len(owner))))
+        at = offsets[owner] + before - base
+        last = np.append(first[1:], len(owner)) - 1
+        end = ctrl[last, -1]
+        out[offsets[owner[last]] + counts[owner[last]] - 1] = end[:, :2] / end[:, 2:]
         if ctrl.shape[1] == 2:
-            out[first] = ctrl[:, 0, :2] / ctrl[:, 0, 2:]
+            out[at] = ctrl[:, 0, :2] / ctrl[:, 0, 2:]
             continue
-        unit = np.repeat(np.arange(len(m)), m)
-        step = np.arange(len(unit)) - np.repeat(np.cumsum(m) - m, m)
-        (x,) = bernstein.evaluate(ctrl, step / m[unit], 0, unit)
-        out[first[unit] + step] = x
+        unit = np.repeat(np.arange(len(chords)), chords)
+        step = np.arange(len(unit)) - np.repeat(before, chords)
+        (x,) = bernstein.evaluate(ctrl, step / chords[unit], 0, unit)
+        out[at[unit] + step] = x
     return out, counts
 
 
