@@ -8,8 +8,9 @@
      of half-width eps_i, Thm 5.1 (convex edge) or 5.2 (nonconvex);
    - G2 (``continuity=2``): the D4 families, Thm 4.3 (convex; the piece lies in the tangent triangle) or
      4.4 (nonconvex; skew cell of height eps_i), falling back to G1 Thm 4.1 / 4.2 where the curvature data
-     do not fit (digest §6: such nodes become G1). A convex edge whose tangent triangle is taller than
-     eps_i is split at its middle chain point (digest §7) and the tangents are estimated again.
+     do not fit, and to the G1 rectangle families where no parallelogram cell stays within eps_i of the
+     edge (digest §6: such nodes become G1). A convex edge whose tangent triangle is taller than eps_i
+     is split at its middle chain point (digest §7) and the tangents are estimated again.
    The free parameter is chosen inside its admissible interval to fit the edge's chain points.
 4. Each piece runs from one end of its edge to the other inside its cell, so every edge point has a piece
    point on its perpendicular within eps_i, and every piece point is within eps_i of the edge: the spline
@@ -27,7 +28,7 @@ from scipy.spatial import cKDTree
 
 from core.aspline import chain as chains
 from core.aspline import families, implicit
-from core.aspline.cell import DegenerateEdge, EdgeData, tangent_intersection
+from core.aspline.cell import DegenerateEdge, EdgeData, skew_cell, tangent_intersection
 from core.aspline.curve import curve_of
 from core.aspline.families import Family, Piece
 from core.aspline.segment import BIG, MARGIN, clamp_bounds, segment_of
@@ -114,20 +115,23 @@ def _is_g2(segment: Segment) -> bool:
 
 def _fit_edge(data, continuity: int, eps: float, span: np.ndarray, epsilon: float):
     """(segment, measured distance) of one edge; None when a convex G2 edge must be split first.
-    A line where no family fits the end data (both tangents along the edge, Assumption 4.1 failing)."""
+    A line where no family fits the end data (both tangents along the edge)."""
     p0, t0, k0, p1, t1, k1 = data
     dense = chains.densify(span, epsilon / 10)
     try:
         edge = EdgeData.make(p0, t0, p1, t1, k0, k1)
         if edge.side() == 0:
             raise DegenerateEdge("straight edge")
-        piece = _fit_rectangle(edge, eps, dense) if continuity == 1 else _fit_parallelogram(edge, eps, dense)
+        if continuity == 1:
+            piece = _fit_rectangle(edge, eps, dense)
+        else:
+            piece = _fit_parallelogram(edge, eps, dense)
+            if piece is None:
+                if len(span) > 2:
+                    return None
+                piece = _fit_rectangle(edge, eps, dense)
     except DegenerateEdge:
-        if continuity == 2 and len(span) > 2:
-            return None
         return Segment(SegmentKind.LINE), float(chains.segment_distance(dense, p0, p1).max())
-    if piece is None:
-        return None if len(span) > 2 else (Segment(SegmentKind.LINE), 0.0)
     return segment_of(piece), measure(piece, span, dense, epsilon / 20)
 
 
@@ -137,16 +141,27 @@ def _fit_rectangle(edge: EdgeData, eps: float, dense: np.ndarray) -> Piece:
 
 
 def _fit_parallelogram(edge: EdgeData, eps: float, dense: np.ndarray) -> Piece | None:
-    """The G2 family of the edge's class, else its G1 sibling; None when the cell is too tall."""
-    if edge.convex() and _segment_distance(tangent_intersection(edge), edge) > eps:
-        return None
+    """The G2 family of the edge's class, else its G1 sibling, where the cell stays within eps of the
+    edge; else the G1 rectangle family (the node then joins G1). None when a convex edge's tangent
+    triangle is taller than eps: the caller splits the edge."""
+    reach = eps * (1 + 1e-9)
+    try:
+        if edge.convex():
+            if _segment_distance(tangent_intersection(edge), edge) > reach:
+                return None
+        else:
+            cell = skew_cell(edge, eps)
+            if max(_segment_distance(cell.p2, edge), _segment_distance(cell.p3, edge)) > reach:
+                return _fit_rectangle(edge, eps, dense)  # tangents so flat that the cell overhangs the edge
+    except DegenerateEdge:  # Assumption 4.1 fails
+        return _fit_rectangle(edge, eps, dense)
     for family in (Family.G2_CONVEX_D4, Family.G1_CONVEX_D4):
         family = family.sibling(edge.convex())
         try:
             return _best(family, edge, eps if family.size else None, dense)
         except DegenerateEdge:
             continue
-    raise DegenerateEdge("no parallelogram family fits this edge")
+    return _fit_rectangle(edge, eps, dense)
 
 
 def _segment_distance(p: np.ndarray, edge: EdgeData) -> float:

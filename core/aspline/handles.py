@@ -20,9 +20,9 @@ from __future__ import annotations
 import numpy as np
 
 from core.aspline import bernstein, families, implicit, parallelogram, rectangle
-from core.aspline.cell import Cell, tangent_intersection, unit
+from core.aspline.cell import Cell, EdgeData, tangent_intersection, unit
 from core.aspline.families import Family, Piece
-from core.aspline.segment import clamp_bounds, piece_of
+from core.aspline.segment import clamp_bounds, piece_of, segment_of
 from core.model.contour import Point, Segment
 
 
@@ -162,3 +162,15 @@ def set_handle(start: Point, end: Point, segment: Segment, point: Point) -> dict
     params["family"] = float(piece.family.value)
     params[piece.family.parameter] = drag(piece, point)
     return params
+
+
+def reversed_segment(start: Point, end: Point, segment: Segment) -> Segment:
+    """The segment from ``end`` to ``start`` drawing the same curve: tangents and curvatures reversed,
+    and the parameter of the reversed family's member through the same handle (the D4 families keep
+    their value; the guides and Thm 5.2's common point are symmetric under reversal)."""
+    piece = piece_of(start, end, segment)
+    e = piece.edge
+    back = EdgeData.make(e.p1, -e.t1, e.p0, -e.t0, -e.k1, -e.k0)
+    size = _size(piece)
+    trial = families.build(piece.family, back, families.default_value(piece.family, back, size), size)
+    return segment_of(families.build(piece.family, back, drag(trial, position(piece)), size))

@@ -132,7 +132,12 @@ class Contour:
             nodes = [nd.copy() for nd in reversed(self.nodes)]
             segs = list(reversed(self.segments))
         out = []
-        for s in segs:
+        for k, s in enumerate(segs):
+            if s.kind is SegmentKind.ASPLINE:  # the same curve as a member of the reversed edge's family
+                from core.aspline.handles import reversed_segment
+
+                out.append(reversed_segment(nodes[(k + 1) % n].pos, nodes[k].pos, s))
+                continue
             params = dict(s.params)
             if "v" in params or "w" in params:
                 params["v"], params["w"] = s.params.get("w", 3.0), s.params.get("v", 3.0)

@@ -8,6 +8,7 @@ from hypothesis import strategies as st
 
 from core.aspline import families, handles
 from core.aspline.cell import EdgeData
+from core.aspline.chain import polyline_distance
 from core.aspline.curve import curve_of
 from core.aspline.families import Family
 from core.aspline.segment import clamp_bounds, make_segment, piece_of, segment_of
@@ -170,3 +171,14 @@ def test_ufo_round_trip_keeps_the_aspline_data(tmp_path):
         assert s1.kind is SegmentKind.ASPLINE and s1.params == pytest.approx(s0.params)
         np.testing.assert_allclose(s1.handles, s0.handles)
     assert isinstance(back.segments[0], Segment)
+
+
+@pytest.mark.parametrize(("family", "convex", "size"), CASES, ids=IDS)
+def test_reversing_a_contour_keeps_each_aspline_curve(family, convex, size):
+    seg = segment_of(piece(family, convex, size))
+    contour = Contour([Node(*START), Node(*END)], [seg], closed=False)
+    back = contour.reversed()
+    a, b = back.segment_ends(0)
+    reversed_curve = curve_of(piece_of(a.pos, b.pos, back.segments[0]))
+    dense = curve_of(piece_of(START, END, seg)).point(np.linspace(0, 1, 20001))
+    assert polyline_distance(reversed_curve.point(np.linspace(0, 1, 200)), dense).max() < 1e-5
