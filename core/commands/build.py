@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from core.io import open_font
 from core.io.export import DEFAULT_MAX_ERROR, build_font, format_for
-from core.io.ufo import read_font as open_font
 
 HELP = "build an OTF (CFF), TTF or WOFF2 font from a UFO, OTF or TTF"
 
@@ -29,7 +29,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     fmt = format_for(args.output)
-    font = open_font(args.font)
+    warnings: list[str] = []
+    font = open_font(args.font, warnings)
+    for warning in warnings:
+        print(f"warning: {warning}", file=sys.stderr)
     report = build_font(font, args.output, fmt, keep_overlaps=args.keep_overlaps, max_error=args.max_error)
     for warning in report.warnings:
         print(f"warning: {warning}", file=sys.stderr)
