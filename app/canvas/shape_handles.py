@@ -5,6 +5,8 @@ chord midpoint M, the shoulder is M + w/(1+w)·(A − M), so dragging it along M
 A rational cubic has knobs for v (near its start, t = 1/4) and w (near its end, t = 3/4); pulling a knob
 towards the chord raises that tension (the segment tends to its chord as v, w grow, Sarfraz Prop 3.4),
 pushing it outwards lowers it, on an exponential scale so that the wide useful range stays in reach.
+An A-spline segment has one knob for its family's free parameter, placed and dragged by
+core.aspline.handles (the drag is held where the curve stays in its cell with its inflection count).
 """
 
 from __future__ import annotations
@@ -14,9 +16,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from core.aspline.handles import handle_position, set_handle
+from core.aspline.segment import family_of
 from core.model import Contour, SegmentKind
 
 RATIONAL_POSITIONS = {"v": 0.25, "w": 0.75}
+ASPLINE_KNOB = "aspline"  # ShapeHandle.param of an A-spline knob (the parameter's name depends on the family)
 WEIGHT_RANGE = (0.01, 100.0)
 # Sarfraz (3.28): v, w > 2 keep the C2 system diagonally dominant; C1 only needs positive weights.
 TENSION_RANGE = {"c2": (2.05, 50.0), "c1": (0.1, 50.0)}
@@ -44,6 +49,14 @@ def shape_handles(contours: list[Contour], curve_of) -> list[ShapeHandle]:
             if seg.kind == SegmentKind.CONIC and "weight" in seg.params and seg.handles:
                 x, y = np.asarray(curve_of(ci, si).point(0.5), float)
                 out.append(ShapeHandle(ci, si, "weight", float(x), float(y), seg.params.get("weight", 1.0)))
+            elif seg.kind == SegmentKind.ASPLINE:
+                start, end = contour.segment_ends(si)
+                try:
+                    x, y = handle_position(start.pos, end.pos, seg)
+                except ValueError:  # end data no family fits (drawn as a fallback): no knob
+                    continue
+                value = seg.params.get(family_of(seg).parameter, 0.0)
+                out.append(ShapeHandle(ci, si, ASPLINE_KNOB, float(x), float(y), value))
             elif seg.kind == SegmentKind.RATIONAL_CUBIC:
                 curve = curve_of(ci, si)
                 for param, t in RATIONAL_POSITIONS.items():
@@ -65,6 +78,16 @@ def conic_weight_at(contour: Contour, si: int, x: float, y: float) -> float:
     s = float(np.dot(np.array([x, y]) - middle, axis)) / length2
     s = min(max(s, WEIGHT_RANGE[0] / (1 + WEIGHT_RANGE[0])), WEIGHT_RANGE[1] / (1 + WEIGHT_RANGE[1]))
     return s / (1.0 - s)
+
+
+def drag_aspline(contour: Contour, si: int, x: float, y: float) -> tuple[str, float]:
+    """Set an A-spline segment's free parameter from a drag of its knob to (x, y); (name, value) for the
+    readout."""
+    start, end = contour.segment_ends(si)
+    seg = contour.segments[si]
+    seg.params = set_handle(start.pos, end.pos, seg, (x, y))
+    name = family_of(seg).parameter
+    return name, seg.params[name]
 
 
 class TensionDrag:

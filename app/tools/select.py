@@ -8,7 +8,7 @@ from PyQt6.QtCore import QRectF, Qt
 from PyQt6.QtGui import QColor, QPainter, QPen
 
 from app.canvas.selection import Selection
-from app.canvas.shape_handles import TensionDrag, conic_weight_at
+from app.canvas.shape_handles import ASPLINE_KNOB, TensionDrag, conic_weight_at, drag_aspline
 from app.tools.base import Tool
 from app.tools.moving import PointMover
 from core.model import NodeType, SegmentKind
@@ -50,7 +50,7 @@ class SelectTool(Tool):
         elif knob is not None:
             self.knob = knob
             contour = canvas.glyph.contours[knob.contour]
-            if knob.param != "weight":
+            if knob.param not in ("weight", ASPLINE_KNOB):
                 bulge = canvas.scene.curve(knob.contour, knob.segment).point(0.5)
                 self.tension = TensionDrag(contour, knob.segment, knob.param, x, y, bulge)
             self.mode = "shape"
@@ -100,13 +100,17 @@ class SelectTool(Tool):
         elif self.mode == "shape":
             knob = self.knob
             contour = canvas.glyph.contours[knob.contour]
-            if knob.param == "weight":
-                value = conic_weight_at(contour, knob.segment, x, y)
+            if knob.param == ASPLINE_KNOB:
+                name, value = drag_aspline(contour, knob.segment, x, y)
             else:
-                value = self.tension.value_at(x, y)
-            contour.segments[knob.segment].params[knob.param] = value
+                name = knob.param
+                if knob.param == "weight":
+                    value = conic_weight_at(contour, knob.segment, x, y)
+                else:
+                    value = self.tension.value_at(x, y)
+                contour.segments[knob.segment].params[name] = value
             canvas.moved({}, {knob.contour})
-            canvas.set_readout(f"{knob.param} = {value:.3f}")
+            canvas.set_readout(f"{name} = {value:.3f}")
         elif self.mode == "marquee":
             self.marquee_end = (x, y)
             canvas.update()

@@ -1,0 +1,48 @@
+"""The A-spline knob on the canvas: one per A-spline segment, a drag sets the family's free parameter
+through core.aspline.handles (held inside the admissible range) and is one undo step."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from app.canvas.shape_handles import ASPLINE_KNOB, shape_handles
+from core.aspline import families
+from core.aspline.curve import curve_of
+from core.aspline.segment import make_segment, piece_of
+from core.model import Contour, Font, Glyph, Node, NodeType
+
+
+def lens_font() -> Font:
+    a, b = (100.0, 300.0), (500.0, 300.0)
+    top = make_segment(a, b, (1.0, 1.0), (1.0, -1.0), size=40.0)  # Thm 5.1, rectangle 40 units wide
+    bottom = make_segment(b, a, (-1.0, -1.0), (-1.0, 1.0), cell="parallelogram")  # Thm 4.1
+    font = Font()
+    font.add_glyph(
+        Glyph(
+            "o",
+            [0x6F],
+            600.0,
+            [Contour([Node(*a, NodeType.CORNER), Node(*b, NodeType.CORNER)], [top, bottom])],
+        )
+    )
+    return font
+
+
+def test_dragging_an_aspline_knob_sets_its_parameter_within_range(glyph_window_factory, ui):
+    window = glyph_window_factory("o", lens_font())
+    canvas = window.canvas
+    contour = canvas.glyph.contours[0]
+    knobs = [k for k in shape_handles(canvas.glyph.contours, canvas.scene.curve) if k.param == ASPLINE_KNOB]
+    assert [k.segment for k in knobs] == [0, 1]
+    before = dict(contour.segments[0].params)
+    knob = knobs[0]
+    ui.drag(canvas, (knob.x, knob.y), (knob.x, knob.y + 400))  # far beyond the rectangle
+    seg = contour.segments[0]
+    assert seg.params["b11"] != before["b11"]
+    piece = piece_of(contour.nodes[0].pos, contour.nodes[1].pos, seg)
+    assert seg.params["b11"] < families.interval(piece.family, piece.edge, seg.params["eps"])[1]
+    uv = piece.cell.to_uv(curve_of(piece).point(np.linspace(0, 1, 200)))
+    assert uv.min() > -1e-9 and uv.max() < 1 + 1e-9
+    assert window.doc.undo_stack.count() == 1
+    window.doc.undo_stack.undo()
+    assert canvas.glyph.contours[0].segments[0].params == before
