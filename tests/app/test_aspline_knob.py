@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from app.canvas.shape_handles import ASPLINE_KNOB, shape_handles
+from app.canvas.shape_handles import ASPLINE_KNOB
 from core.aspline import families
 from core.aspline.curve import curve_of
 from core.aspline.segment import make_segment, piece_of
@@ -32,7 +32,7 @@ def test_dragging_an_aspline_knob_sets_its_parameter_within_range(glyph_window_f
     window = glyph_window_factory("o", lens_font())
     canvas = window.canvas
     contour = canvas.glyph.contours[0]
-    knobs = [k for k in shape_handles(canvas.glyph.contours, canvas.scene.curve) if k.param == ASPLINE_KNOB]
+    knobs = [k for k in canvas.shape_handles() if k.param == ASPLINE_KNOB]
     assert [k.segment for k in knobs] == [0, 1]
     before = dict(contour.segments[0].params)
     knob = knobs[0]
