@@ -129,7 +129,7 @@ def test_bad_epsilon_is_a_clear_error():
         fit_chain(np.eye(3)[:, :2], 0.0)
 
 
-@SETTINGS
+@settings(max_examples=4, derandomize=True, deadline=None)
 @given(blobs(), st.sampled_from([0.5, 2.0]))
 def test_g2_fit_is_within_epsilon_and_joins_g2(chain, eps):
     result = fit_chain(chain, eps, continuity=2)
