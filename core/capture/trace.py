@@ -23,13 +23,13 @@ GRADED_TOLERANCE = 0.12  # px: gray levels carry the edge to about a tenth of a 
 
 
 def feature_scale(boundaries: list[Boundary]) -> float:
-    """Arm length for corner detection: a third of the mean stroke width (2 area / perimeter), >= 2 px."""
+    """Arm length for corner detection: a third of the mean stroke width (2 area / perimeter), >= 2.4 px."""
     area = sum(abs(b.area) for b in boundaries if not b.hole) - sum(abs(b.area) for b in boundaries if b.hole)
     length = sum(
         float(np.hypot(*np.diff(np.vstack([b.points, b.points[:1]]), axis=0).T).sum()) for b in boundaries
     )
     stroke = 2.0 * area / length if length > 0 else 0.0
-    return float(np.clip(stroke / 3.0, 2.0, 16.0))
+    return float(np.clip(stroke / 3.0, 2.4, 16.0))
 
 
 def settings_for(boundaries: list[Boundary], graded: bool, options: CaptureOptions) -> FitSettings:
