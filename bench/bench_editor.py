@@ -1,9 +1,11 @@
 """Editor speed, offscreen (issue 6, must-show 7). Prints medians.
 
 1. Dragging a node of a 300-node glyph: one mouse move on the canvas with the select tool (the tool moves
-   the node, the scheme refits the changed segments, their cubic pieces are fitted, the path is rebuilt)
-   plus a synchronous repaint of the canvas. Target <= 8 ms per move. Measured for a contour of rational
-   cubics under the C1 scheme, the same under C2, and a mixed contour (lines, cubics, conics).
+   the node, the scheme refits the changed segments, they are drawn again, the path is rebuilt, the
+   inspector follows) plus a synchronous repaint of the canvas. Target <= 8 ms per move; printed as
+   wall-clock and CPU time, which differ when other processes compete for the cores. Measured for a
+   contour of rational cubics under the C1 scheme, the same under C2, and a mixed contour (lines,
+   cubics, conics).
 2. Opening a 500-glyph UFO and showing the font grid: read the UFO (core.io), build the window, paint the
    visible cells. Target <= 2 s. Printed in all and split into reading and showing.
 """
@@ -65,8 +67,9 @@ def big_glyph(kind: str) -> Glyph:
     return Glyph("big", [], 1000.0, [Contour(nodes, segments, True, params)])
 
 
-def drag_bench(kind: str) -> tuple[float, float]:
-    """Median ms per mouse move (event + repaint), and the median number of segments refitted."""
+def drag_bench(kind: str) -> tuple[float, float, float]:
+    """Median ms per mouse move (event + repaint) in wall-clock and in CPU time (the difference is time
+    spent waiting for a core on a busy machine), and the median number of segments refitted."""
     font = Font()
     font.add_glyph(big_glyph(kind))
     doc = FontDocument(font)
@@ -82,16 +85,17 @@ def drag_bench(kind: str) -> tuple[float, float]:
     real_update = canvas.scene.update
     canvas.scene.update = lambda changed: refitted.append(real_update(changed)) or refitted[-1]
     QTest.mousePress(canvas, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
-    times = []
+    times, cpu = [], []
     for i in range(MOVES):
         pos = start + QPoint(round(20 * math.cos(i / 7)), round(20 * math.sin(i / 5)))
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         QTest.mouseMove(canvas, pos)
         canvas.repaint()
         times.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
     QTest.mouseRelease(canvas, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
     window.close()
-    return statistics.median(times) * 1e3, statistics.median(refitted)
+    return statistics.median(times) * 1e3, statistics.median(cpu) * 1e3, statistics.median(refitted)
 
 
 def make_font_ufo(folder: Path) -> Path:
@@ -111,10 +115,12 @@ def make_font_ufo(folder: Path) -> Path:
     return path
 
 
-def open_bench(path: Path) -> tuple[float, float, float]:
-    """Median seconds: in all, reading the UFO (core.io), building the window and painting the grid."""
-    totals, reads, shows = [], [], []
+def open_bench(path: Path) -> tuple[float, ...]:
+    """Median seconds: in all, reading the UFO (core.io), building the window and painting the grid;
+    and the CPU seconds in all."""
+    totals, reads, shows, cpu = [], [], [], []
     for _ in range(OPEN_RUNS):
+        c0 = time.process_time()
         t0 = time.perf_counter()
         doc = load_document(path)
         t1 = time.perf_counter()
@@ -125,26 +131,27 @@ def open_bench(path: Path) -> tuple[float, float, float]:
         window.grid.viewport().repaint()
         t2 = time.perf_counter()
         totals.append(t2 - t0)
+        cpu.append(time.process_time() - c0)
         reads.append(t1 - t0)
         shows.append(t2 - t1)
         window.close()
-    return statistics.median(totals), statistics.median(reads), statistics.median(shows)
+    return tuple(statistics.median(v) for v in (totals, reads, shows, cpu))
 
 
 def main() -> int:
     app = application()  # noqa: F841 (kept alive for the whole run)
     for kind, label in (("c1", "rational cubic, C1"), ("c2", "rational cubic, C2"), ("mixed", "mixed")):
-        ms, refits = drag_bench(kind)
+        ms, cpu, refits = drag_bench(kind)
         print(
-            f"drag a node of a {NODES}-node glyph ({label}): median {ms:.2f} ms per move "
+            f"drag a node of a {NODES}-node glyph ({label}): median {ms:.2f} ms per move, {cpu:.2f} ms CPU "
             f"(refit + repaint; {refits:g} segments refitted), target <= 8 ms"
         )
     with tempfile.TemporaryDirectory() as folder:
         path = make_font_ufo(Path(folder))
-        total, read, show = open_bench(path)
+        total, read, show, cpu = open_bench(path)
     print(
-        f"open a {GLYPHS}-glyph UFO and show the grid: median {total:.2f} s (reading the UFO {read:.2f} s, "
-        f"window and grid {show:.2f} s), target <= 2 s"
+        f"open a {GLYPHS}-glyph UFO and show the grid: median {total:.2f} s, {cpu:.2f} s CPU (reading the "
+        f"UFO {read:.2f} s, window and grid {show:.2f} s), target <= 2 s"
     )
     return 0
 

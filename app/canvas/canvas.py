@@ -14,7 +14,7 @@ from contextlib import contextmanager
 
 import numpy as np
 from PyQt6.QtCore import QPointF, QRectF, Qt, pyqtSignal
-from PyQt6.QtGui import QColor, QImage, QPainter, QPainterPath, QPen, QTransform
+from PyQt6.QtGui import QColor, QImage, QPainter, QPainterPath, QPen, QPixmap, QTransform
 from PyQt6.QtWidgets import QWidget
 
 from app.canvas.markers import HANDLE_COLOR, NODE_FILL, SHAPE_COLOR, draw_markers, marker
@@ -66,6 +66,7 @@ class GlyphCanvas(QWidget):
         self._drag_before: Glyph | None = None
         self._live_push = False
         self._image_cache: tuple[str, QImage] | None = None
+        self._backdrop_cache: tuple[tuple, QPixmap] | None = None
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         self.setMouseTracking(True)
         self.setMinimumSize(320, 240)
@@ -352,14 +353,36 @@ class GlyphCanvas(QWidget):
         super().resizeEvent(event)
 
     # -- painting ------------------------------------------------------------------------------------
+    def _backdrop(self) -> QPixmap:
+        """Paper, background image, grid and metrics: unchanged while nodes are dragged, so drawn once
+        into a pixmap and reused until the view, the metrics or the image change."""
+        info = self.doc.font.info
+        ref = self.glyph.image
+        key = (
+            (self.width(), self.height(), self.devicePixelRatioF()),
+            (self.scale, self.origin.x(), self.origin.y(), self.show_grid, self.grid_step),
+            (self.glyph.width, info.ascender, info.cap_height, info.x_height, info.descender),
+            None if ref is None else (ref.file_name, ref.transform, ref.opacity),
+        )
+        if self._backdrop_cache is None or self._backdrop_cache[0] != key:
+            ratio = self.devicePixelRatioF()
+            pixmap = QPixmap(round(self.width() * ratio), round(self.height() * ratio))
+            pixmap.setDevicePixelRatio(ratio)
+            pixmap.fill(QColor(255, 255, 255))
+            painter = QPainter(pixmap)
+            painter.setRenderHint(QPainter.RenderHint.Antialiasing)
+            self._paint_image(painter)
+            if self.show_grid:
+                self._paint_grid(painter)
+            self._paint_metrics(painter)
+            painter.end()
+            self._backdrop_cache = (key, pixmap)
+        return self._backdrop_cache[1]
+
     def paintEvent(self, event) -> None:
         painter = QPainter(self)
-        painter.fillRect(self.rect(), QColor(255, 255, 255))
+        painter.drawPixmap(0, 0, self._backdrop())
         painter.setRenderHint(QPainter.RenderHint.Antialiasing)
-        self._paint_image(painter)
-        if self.show_grid:
-            self._paint_grid(painter)
-        self._paint_metrics(painter)
         self._paint_outline(painter)
         if not self.show_preview:
             if self.show_comb:
