@@ -74,3 +74,17 @@ def test_cli_reports_bad_files_and_writes_nothing_for_them(bad_files, tmp_path, 
     err = capsys.readouterr().err
     for name in [*bad_files, "blank.png"]:
         assert name in err
+
+
+def test_cli_inserts_glyphs_into_a_ufo_named_from_the_files(tmp_path, write_png):
+    from core.io.ufo import read_font
+
+    img = np.full((80, 80), 255, np.uint8)
+    cv2.circle(img, (40, 40), 25, 0, -1)
+    paths = [write_png(name, img) for name in ("A.png", "uni0042.png", "U+0043.png")]
+    ufo = tmp_path / "T.ufo"
+    assert main(["trace", *map(str, paths), "--font", str(ufo)]) == 0
+    assert main(["trace", str(paths[0]), "--font", str(ufo)]) == 0  # replaces, keeps the others
+    font = read_font(ufo)
+    assert {name: g.unicodes for name, g in font.glyphs.items()} == {"A": [0x41], "B": [0x42], "C": [0x43]}
+    assert all(len(g.contours) == 1 for g in font.glyphs.values())
