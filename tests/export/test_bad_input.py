@@ -97,3 +97,18 @@ def test_a_failure_while_writing_leaves_no_partial_file(font, tmp_path, monkeypa
 def test_a_missing_output_folder_fails_clearly(font, tmp_path):
     with pytest.raises(GlyphsmithError, match="folder does not exist"):
         build_font(font, tmp_path / "missing-folder" / "x.otf")
+
+
+def test_coordinates_beyond_16_bits_fail_clearly_naming_the_glyph(font, tmp_path, shapes):
+    font.add_glyph(Glyph("huge", [0x42], 500, [shapes.rect(0, 0, 40000, 100)]))
+    for fmt in ("otf", "ttf"):
+        with pytest.raises(GlyphsmithError, match="glyph 'huge': point \\(40000, "):
+            build_font(font, tmp_path / f"h.{fmt}")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_an_empty_font_builds_with_notdef_and_space(tmp_path, validate_font):
+    from core.model import Font
+
+    tt = validate_font(build_font(Font(), tmp_path / "empty.otf").path)
+    assert tt.getGlyphOrder() == [".notdef", "space"]

@@ -160,6 +160,17 @@ def _rounded(outline: Outline) -> Outline:
     return Outline(contours, components)
 
 
+def _check_range(name: str, outline: Outline) -> None:
+    """Fail clearly when a glyph reaches beyond what the tables can store (signed 16-bit font units)."""
+    for ops in outline.contours:
+        for _, args in ops:
+            for x, y in args:
+                if not (-32768 <= x <= 32767 and -32768 <= y <= 32767):
+                    raise GlyphsmithError(
+                        f"glyph {name!r}: point ({x}, {y}) is beyond the +-32767 font units a font can store"
+                    )
+
+
 def _setup_glyf(fb: FontBuilder, outlines: dict[str, Outline]) -> dict[str, tuple]:
     """The glyf table (TTGlyphPen); returns each glyph's bounds (composites included)."""
     glyf = {}
@@ -264,6 +275,8 @@ def compile_font(
     glyph_set = ModelGlyphSet(glyphs)
     options = {"truetype": truetype, "max_error": max_error, "keep_overlaps": keep_overlaps, "warn": warn}
     outlines = {name: _rounded(glyph_outline(glyphs[name], glyph_set, **options)) for name in order}
+    for name, outline in outlines.items():
+        _check_range(name, outline)
     if truetype:
         bounds = _setup_glyf(fb, outlines)
     else:
