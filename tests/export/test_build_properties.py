@@ -1,13 +1,15 @@
 """For any glyph of overlapping rectangles and ellipses, drawn either way round, the built OTF and TTF are
 valid, fill what the model fills (outline within the stated error) and run the format's direction."""
 
+import pathops
+import pytest
+from fontTools.pens.areaPen import AreaPen
+from fontTools.pens.recordingPen import RecordingPen
 from fontTools.ttLib import TTFont
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
-from core.io import open_font
 from core.io.export import build_font
-from core.io.export.check import check_font
 from core.io.export.fidelity import font_deviation
 from core.model import Font, Glyph
 
@@ -24,6 +26,7 @@ shape = st.tuples(
     suppress_health_check=[HealthCheck.function_scoped_fixture],
 )
 @given(st.lists(shape, min_size=1, max_size=4))
+@example([("rect", 0, 0, 0, 0, False), ("bowl", 0, 0, 0, 0, True)])  # a hole touching its square
 def test_any_overlapping_shapes_build_right(tmp_path, shapes, validate_font, parts):
     contours = []
     for kind, a, b, c, d, reverse in parts:
@@ -39,6 +42,13 @@ def test_any_overlapping_shapes_build_right(tmp_path, shapes, validate_font, par
         report = build_font(font, tmp_path / f"X.{fmt}")
         tt = validate_font(report.path)
         assert font_deviation(font, tt)[0x58] <= report.error_bound + 0.05
-        turned = [p for p in check_font(open_font(report.path, []), truetype=fmt == "ttf") if p.glyph == "X"]
-        assert not [p for p in turned if "direction" in p.message or "same way" in p.message]
-        assert TTFont(report.path).getBestCmap()[0x58] == "X"
+        # Oriented right and without overlaps, every filled region winds once the format's way: the contours'
+        # signed areas add up to the filled area (counter-clockwise positive), with the format's sign.
+        rec = RecordingPen()
+        TTFont(report.path).getGlyphSet()["X"].draw(rec)
+        area = AreaPen()
+        rec.replay(area)
+        path = pathops.Path()
+        rec.replay(path.getPen())
+        filled = abs(pathops.simplify(path, fix_winding=True).area)
+        assert area.value == pytest.approx(filled if fmt == "otf" else -filled, abs=1e-6)

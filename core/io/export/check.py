@@ -137,16 +137,18 @@ def _segment_problems(name: str, k: int, segments: list[np.ndarray], scale: floa
 
 def _direction_problems(name: str, contours: list[list[np.ndarray]], truetype: bool) -> list[Problem]:
     """Counters running the same way as their parent contour (filled: error); direction against the
-    convention (warning). Nesting = every node of a contour lies inside the other."""
+    convention (warning). Nesting = every segment's midpoint lies inside the other contour."""
     areas = [_area(c) for c in contours]
-    parents = []
-    for i, c in enumerate(contours):
-        inside = [
+    # Segment midpoints decide nesting: nodes may sit on another contour where the two touch.
+    middles = [[Bezier(s).point(0.5) for s in c] for c in contours]
+    parents = [
+        [
             j
             for j, other in enumerate(contours)
-            if j != i and abs(areas[j]) > abs(areas[i]) and all(_inside(other, s[0]) for s in c)
+            if j != i and abs(areas[j]) > abs(areas[i]) and all(_inside(other, p) for p in middles[i])
         ]
-        parents.append(inside)
+        for i in range(len(contours))
+    ]
     out = []
     for i, c in enumerate(contours):
         ccw = areas[i] > 0
