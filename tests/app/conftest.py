@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from PyQt6.QtCore import QPoint, QPointF, QSettings, Qt
-from PyQt6.QtGui import QImage, QWheelEvent
+from PyQt6.QtGui import QContextMenuEvent, QImage, QWheelEvent
 from PyQt6.QtWidgets import QApplication
 
 from app.application import application
@@ -88,6 +88,14 @@ class UI:
             y = start[1] + (end[1] - start[1]) * k / steps
             self.qtbot.mouseMove(canvas, self.screen(canvas, x, y))
         self.qtbot.mouseRelease(canvas, button, modifiers, self.screen(canvas, *end))
+
+    def right_click(self, canvas, x: float, y: float) -> None:
+        """A right click as the window system delivers it: the mouse press and release, and the context
+        menu event Qt makes of them (QTest sends only the mouse events)."""
+        at = self.screen(canvas, x, y)
+        self.qtbot.mouseClick(canvas, Qt.MouseButton.RightButton, NONE, at)
+        event = QContextMenuEvent(QContextMenuEvent.Reason.Mouse, at, canvas.mapToGlobal(at))
+        QApplication.sendEvent(canvas, event)
 
     def drag_pixels(self, canvas, start: QPoint, end: QPoint, steps: int = 4, button=LEFT) -> None:
         """A drag in screen pixels (for panning, where font coordinates move under the mouse)."""
