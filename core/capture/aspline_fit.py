@@ -17,10 +17,12 @@ from core.capture.fit import FitSettings, Piece, refine_corner
 from core.capture.smooth import smooth_boundary
 from core.model import NodeType
 
-# The chain-to-spline bound in units of the fitting tolerance: 40% of it simplifies the chain, 60% is
-# the cells' half-width (wider cells let the pieces follow the curve instead of hugging each edge).
-ASPLINE_BAND = 1.5
-ASPLINE_SIMPLIFY_SHARE = 0.4
+# The chain-to-spline bound in units of the fitting tolerance, half for simplifying the chain and half for
+# the cells' half-width. Chosen on the trace bench (DejaVu Sans 150 ppem, 12 glyphs): from 1.5 to 3 the
+# segments fall by a third while the distance to the true outline stays the same (the free parameters are
+# fitted to the boundary, so the pieces sit well inside their cells); beyond 3 it grows.
+ASPLINE_BAND = 3.0
+ASPLINE_SIMPLIFY_SHARE = 0.5
 
 
 def fit_boundary_aspline(
