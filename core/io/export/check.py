@@ -19,10 +19,9 @@ from fontTools.pens.boundsPen import BoundsPen
 from fontTools.pens.pointInsidePen import PointInsidePen
 from fontTools.pens.recordingPen import DecomposingRecordingPen, RecordingPen
 
-from core.geometry import Bezier
 from core.io.export.build import valid_components
 from core.io.export.outlines import ModelGlyphSet, encloses_area
-from core.io.export.segments import SegmentPen, sample_segments
+from core.io.export.segments import SegmentPen, axis_extrema, point_at, sample_segments
 from core.model import Font, Glyph
 from core.model.pens import draw_glyph
 
@@ -122,11 +121,10 @@ def _segment_problems(name: str, k: int, segments: list[np.ndarray], scale: floa
                 axis = "horizontal" if dx > dy else "vertical"
                 out.append(Problem(name, WARNING, f"nearly {axis} line ({off_axis:.2f} degrees off) {where}"))
             continue
-        curve = Bezier(ctrl)
-        for t in curve.extrema():
+        for t in axis_extrema(ctrl):
             if not 1e-3 < t < 1 - 1e-3:
                 continue
-            p = np.asarray(curve.point(t), float)
+            p = point_at(ctrl, t)
             bulge = min(float(np.max(np.abs(p - start))), float(np.max(np.abs(p - end))))
             if bulge > EXTREMUM_BULGE * scale:
                 message = f"missing point at extremum {_fmt(np.round(p, 1))} ({where})"
@@ -140,7 +138,7 @@ def _direction_problems(name: str, contours: list[list[np.ndarray]], truetype: b
     convention (warning). Nesting = every segment's midpoint lies inside the other contour."""
     areas = [_area(c) for c in contours]
     # Segment midpoints decide nesting: nodes may sit on another contour where the two touch.
-    middles = [[Bezier(s).point(0.5) for s in c] for c in contours]
+    middles = [[point_at(s, 0.5) for s in c] for c in contours]
     parents = [
         [
             j

@@ -48,6 +48,44 @@ class SegmentPen(BasePen):
         return [s for contour in self.contours for s in contour]
 
 
+def bernstein_basis(degree: int, t: np.ndarray) -> np.ndarray:
+    """The Bernstein polynomials of ``degree`` at each t: shape (len(t), degree + 1)."""
+    k = np.arange(degree + 1)
+    coeff = np.array([math.comb(degree, i) for i in k], float)
+    return coeff * t[:, None] ** k * (1 - t[:, None]) ** (degree - k)
+
+
+def point_at(ctrl: np.ndarray, t: float) -> np.ndarray:
+    """The point at t of the Bezier segment with control points ``ctrl``."""
+    return bernstein_basis(len(ctrl) - 1, np.array([t]))[0] @ ctrl
+
+
+def axis_extrema(ctrl: np.ndarray) -> list[float]:
+    """Sorted t in (0, 1) where x' or y' of a quadratic or cubic segment vanishes, in closed form.
+
+    (core.geometry's ``extrema`` serves any degree and rational curves; checking a whole font's
+    polynomial segments wants the two-line formulas.)
+    """
+    d = np.diff(ctrl, axis=0)
+    found = []
+    for k in range(2):
+        if len(d) == 2:
+            den = d[0, k] - d[1, k]
+            if den != 0:
+                found.append(d[0, k] / den)
+            continue
+        a, b, c = d[0, k] - 2 * d[1, k] + d[2, k], 2 * (d[1, k] - d[0, k]), d[0, k]
+        if abs(a) < 1e-12:
+            if b != 0:
+                found.append(-c / b)
+            continue
+        disc = b * b - 4 * a * c
+        if disc >= 0:
+            root = math.sqrt(disc)
+            found += [(-b + root) / (2 * a), (-b - root) / (2 * a)]
+    return sorted(float(t) for t in found if 0 < t < 1)
+
+
 def sample_segments(segments: list[np.ndarray], spacing: float) -> tuple[np.ndarray, np.ndarray]:
     """Points along every segment, about ``spacing`` apart (both ends included), and each point's segment.
 
@@ -65,10 +103,7 @@ def sample_segments(segments: list[np.ndarray], spacing: float) -> tuple[np.ndar
         local = np.repeat(np.arange(len(group)), n)
         first = np.repeat(np.cumsum(n) - n, n)
         t = (np.arange(n.sum()) - first) / np.repeat(n - 1, n)
-        k = np.arange(degree + 1)
-        coeff = np.array([math.comb(degree, i) for i in k], float)
-        basis = coeff * t[:, None] ** k * (1 - t[:, None]) ** (degree - k)
-        points.append(np.einsum("mk,mkj->mj", basis, ctrl[local]))
+        points.append(np.einsum("mk,mkj->mj", bernstein_basis(degree, t), ctrl[local]))
         owners.append(group[local])
     owner = np.concatenate(owners)
     order = np.argsort(owner, kind="stable")
