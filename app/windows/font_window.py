@@ -11,7 +11,7 @@ from PyQt6.QtWidgets import QApplication, QFileDialog, QInputDialog, QMainWindow
 
 from app.autosave import Autosaver
 from app.background import IMAGE_FILTER
-from app.commands import AddGlyphs, DeleteGlyphs, EditFontInfo, RenameGlyph
+from app.commands import AddGlyphs, DeleteGlyphs, EditFontInfo, RenameGlyph, SetUnicodes
 from app.dialogs.batch_import import import_images
 from app.dialogs.export import ExportDialog
 from app.dialogs.font_info import FontInfoDialog
@@ -109,6 +109,7 @@ class FontWindow(QMainWindow):
         self._action(edit, "&Font Info…", self.font_info_dialog, "Ctrl+Alt+I")
         self._action(glyph, "&Add Glyphs…", self.add_glyphs_dialog, "Ctrl+Shift+N")
         self._action(glyph, "&Rename Glyph…", self.rename_glyph_dialog, "F2")
+        self._action(glyph, "Set &Unicode…", self.unicode_dialog, "Ctrl+U")
         self._action(glyph, "&Delete Glyphs", self.delete_selected_glyphs, QKeySequence.StandardKey.Delete)
 
     def _clean_changed(self, clean: bool) -> None:
@@ -242,6 +243,29 @@ class FontWindow(QMainWindow):
             new, ok = QInputDialog.getText(self, "Rename Glyph", f"New name for {names[0]}:", text=names[0])
             if ok:
                 self.rename_glyph(names[0], new.strip())
+
+    def set_unicodes(self, name: str, text: str) -> bool:
+        """Set a glyph's code points from hex text ("0041", "U+0041 00C0"); False if the text is not valid."""
+        try:
+            codes = [int(part.upper().removeprefix("U+"), 16) for part in text.replace(",", " ").split()]
+        except ValueError:
+            return False
+        if any(not 0 <= code <= 0x10FFFF for code in codes):
+            return False
+        if codes != self.doc.font.glyphs[name].unicodes:
+            self.doc.undo_stack.push(SetUnicodes(self.doc, name, codes))
+        return True
+
+    def unicode_dialog(self) -> None:
+        names = self.grid.selected_names()
+        if len(names) != 1:
+            return
+        current = " ".join(f"{c:04X}" for c in self.doc.font.glyphs[names[0]].unicodes)
+        text, ok = QInputDialog.getText(
+            self, "Set Unicode", f"Code points of {names[0]} (hex):", text=current
+        )
+        if ok and not self.set_unicodes(names[0], text):
+            QMessageBox.warning(self, "Set Unicode", f"{text!r} is not a list of hexadecimal code points.")
 
     def delete_selected_glyphs(self) -> None:
         names = self.grid.selected_names()

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 from PyQt6.QtCore import Qt, QTimer
 from PyQt6.QtGui import QImage
-from PyQt6.QtWidgets import QApplication, QInputDialog
+from PyQt6.QtWidgets import QApplication, QInputDialog, QMessageBox
 
 from app.application import first_window
 from app.document import FontDocument, new_font
@@ -55,6 +55,19 @@ def answer_next_dialog(text: str) -> None:
     QTimer.singleShot(0, answer)
 
 
+def dismiss_next_message() -> None:
+    """Close the next message box once it is up."""
+
+    def attempt() -> None:
+        box = QApplication.activeModalWidget()
+        if isinstance(box, QMessageBox):
+            box.accept()
+        else:
+            QTimer.singleShot(10, attempt)
+
+    QTimer.singleShot(0, attempt)
+
+
 def reactivate(qtbot, window) -> None:
     """Give the window back its activation after a modal dialog (the offscreen platform does not)."""
     window.activateWindow()
@@ -88,6 +101,17 @@ def test_delete_rename_add_glyphs_with_keys_and_undo_each(qtbot, font_window):
     assert "B" not in font.glyphs and font.glyphs["B.alt"].unicodes == [0x42]
     assert font_window.grid.selected_names() == ["B.alt"]
 
+    answer_next_dialog("U+0042 0x")  # not hexadecimal: refused with a message
+    QTimer.singleShot(
+        50, lambda: QApplication.activeModalWidget() and QApplication.activeModalWidget().accept()
+    )
+    qtbot.keyClick(font_window.grid, Qt.Key.Key_U, Qt.KeyboardModifier.ControlModifier)
+    reactivate(qtbot, font_window)
+    answer_next_dialog("0042 E000")
+    qtbot.keyClick(font_window.grid, Qt.Key.Key_U, Qt.KeyboardModifier.ControlModifier)
+    reactivate(qtbot, font_window)
+    assert font.glyphs["B.alt"].unicodes == [0x42, 0xE000]
+
     answer_next_dialog("Aring uni0141 A")
     qtbot.keyClick(
         font_window.grid,
@@ -96,7 +120,7 @@ def test_delete_rename_add_glyphs_with_keys_and_undo_each(qtbot, font_window):
     )
     reactivate(qtbot, font_window)
     assert font.glyph_order[-2:] == ["Aring", "uni0141"]
-    for _ in range(2):
+    for _ in range(3):
         qtbot.keyClick(font_window.grid, Qt.Key.Key_Z, Qt.KeyboardModifier.ControlModifier)
     assert font.glyph_order == new_font().glyph_order
 
