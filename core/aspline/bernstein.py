@@ -50,20 +50,6 @@ def hessian(b: np.ndarray, u, v) -> np.ndarray:
     return np.array([[huu, huv], [huv, hvv]])
 
 
-def monomial(b: np.ndarray) -> np.ndarray:
-    """Monomial coefficients c[p, q] of u^p v^q (used for the "cubic conditions", digest §2.4)."""
-
-    def to_power(k: int) -> np.ndarray:
-        t = np.zeros((k + 1, k + 1))
-        for i in range(k + 1):
-            for p in range(i, k + 1):
-                t[i, p] = comb(k, i) * comb(k - i, p - i) * (-1) ** (p - i)
-        return t
-
-    b = np.asarray(b, float)
-    return to_power(b.shape[0] - 1).T @ b @ to_power(b.shape[1] - 1)
-
-
 def halve(c: np.ndarray, axis: int) -> tuple[np.ndarray, np.ndarray]:
     """De Casteljau split of a net at 1/2 along one axis: the nets of the two halves."""
     c = np.moveaxis(np.asarray(c, float), axis, 0)

@@ -32,16 +32,6 @@ def thm41(edge: EdgeData, lam: float) -> tuple[np.ndarray, Cell]:
     return np.array([[0.0, (1 - lam) / lam], [1.0, 0.0]]), cell
 
 
-def conic_weight(lam: float) -> float:
-    """Thm 4.1's piece is the rational quadratic p1, p2', p4 with weights (1, w, 1) (digest §3.1)."""
-    return (2 * lam - 1) / (2 * np.sqrt(lam * (lam - 1)))
-
-
-def lam_from_weight(w: float) -> float:
-    """Inverse of conic_weight for w > 1."""
-    return 0.5 + w / (2 * np.sqrt(w * w - 1))
-
-
 def cone(cell: Cell, edge: EdgeData) -> tuple[np.ndarray, np.ndarray]:
     """(alpha_1, beta_1) of both end tangents; Thms 4.2 and 4.4 need beta >= alpha >= 0 at both ends
     (the tangents inside the cell's cone on the p2 side). delta, gamma = alpha/beta at each end."""

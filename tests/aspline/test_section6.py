@@ -1,5 +1,7 @@
 """Bajaj-Xu III Section 6 examples (L480-504) as golden values, from the seed digest 03 §9."""
 
+from math import comb
+
 import numpy as np
 import pytest
 
@@ -7,13 +9,27 @@ from core.aspline import bernstein, handles, rational, rectangle
 from core.aspline.cell import EdgeData, cross, normal
 from core.aspline.curve import ImplicitArc, curve_of
 from core.aspline.families import Family, build, interval
-from core.aspline.parallelogram import conic_weight
 
 # Two unit circles centred (0, 1) and (0, -1) traced as an "S"; r2[4] corrected to (0, 1) (digest §10 #9).
 V = np.array([(1, 1), (0, 2), (-1, 1), (1, -1), (0, -2), (-1, -1)], float)
 R1 = np.array([(0, 1), (-1, 0), (0, -1), (0, -1), (-1, 0), (0, 1)], float)
 R2 = np.array([(-1, 0), (0, -1), (1, 0), (-1, 0), (0, 1), (1, 0)], float)
 SQ = np.sqrt(0.5)
+
+
+def monomial(b: np.ndarray) -> np.ndarray:
+    """Monomial coefficients c[p, q] of u^p v^q of a tensor Bernstein net (digest §2.2)."""
+
+    def to_power(k: int) -> np.ndarray:
+        return np.array(
+            [
+                [comb(k, i) * comb(k - i, p - i) * (-1) ** (p - i) if p >= i else 0 for p in range(k + 1)]
+                for i in range(k + 1)
+            ],
+            float,
+        )
+
+    return to_power(b.shape[0] - 1).T @ b @ to_power(b.shape[1] - 1)
 
 
 def edge(i: int) -> EdgeData:
@@ -33,7 +49,6 @@ def test_thm41_lambda_2_on_e0():
     points, weights = rational.rational_form(piece.b, piece.cell)
     np.testing.assert_allclose(points, [(1, 1), (1, 2), (0, 2)], atol=1e-12)
     np.testing.assert_allclose(weights, [1, 3 / (2 * np.sqrt(2)), 1])
-    assert conic_weight(2.0) == pytest.approx(1.06066017)
     # the farthest point from the chord is k h' with k = w / (1 + w), h' = 1/sqrt(2)
     t = np.linspace(0, 1, 20001)
     deviation = np.abs((curve_of(piece).point(t) - V[0]) @ normal((V[1] - V[0]) / np.sqrt(2))).max()
@@ -94,7 +109,7 @@ def test_thm51_conic_member_is_a_conic():
     """At the corrected b11* conic term the u^2 v coefficient vanishes and the piece is a conic."""
     alpha, beta, _ = rectangle.slopes(edge(0), 1.0)
     conic = alpha * (1 + 1 / (2 * beta)) - 0.5
-    assert abs(bernstein.monomial(rectangle.thm51_net(alpha, beta, conic))[2, 1]) < 1e-12
+    assert abs(monomial(rectangle.thm51_net(alpha, beta, conic))[2, 1]) < 1e-12
     cell = rectangle.slopes(edge(0), 1.0)[2]
     assert len(rational.rational_form(rectangle.thm51_net(alpha, beta, conic), cell)[1]) == 3
 
