@@ -104,6 +104,13 @@ def test_dejavu_rebuilt_keeps_glyphs_cmap_metrics_and_outlines(builds):
     assert {n: m[0] for n, m in rebuilt["hmtx"].metrics.items()} == {
         n: m[0] for n, m in source["hmtx"].metrics.items()
     }
+    # Side bearings follow the points; they move only where overlap removal changed them (split curves,
+    # dropped spikes): under 1% of the glyphs.
+    glyf = rebuilt["glyf"]
+    for name, (_, lsb) in rebuilt["hmtx"].metrics.items():
+        assert lsb == getattr(glyf[name], "xMin", 0)
+    moved = [n for n, m in rebuilt["hmtx"].metrics.items() if m[1] != source["hmtx"][n][1]]
+    assert len(moved) < len(source.getGlyphOrder()) / 100
     for table, fields in [
         ("hhea", ("ascent", "descent", "lineGap")),
         ("OS/2", ("sTypoAscender", "sTypoDescender", "sTypoLineGap", "usWinAscent", "usWinDescent")),
