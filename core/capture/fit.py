@@ -40,7 +40,6 @@ class FitSettings:
     smooth_passes: int
     newton_rounds: int
     conics: bool
-    min_line_length: float
 
 
 def _unit(v: np.ndarray) -> np.ndarray | None:

@@ -127,7 +127,8 @@ def run(args) -> int:
             failed += 1
             if progress.on:
                 sys.stderr.write("\n")
-            print(f"glyphsmith trace: {path.name}: {exc}", file=sys.stderr)
+            message = str(exc) if str(exc).startswith(path.name) else f"{path.name}: {exc}"
+            print(f"glyphsmith trace: {message}", file=sys.stderr)
         progress.update(k, path.name)
     progress.close()
     if args.font and traced:
