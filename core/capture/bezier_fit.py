@@ -81,15 +81,30 @@ def _solve(pts_t: np.ndarray, cubic: np.ndarray, p0, p3, d0, d3) -> np.ndarray:
         p1 = p0 + _handle_length(float(l0), chord) * d0
         p2 = p3 + _handle_length(float(l3), chord) * e3
         return np.array([p0, p1, p2, p3])
-    # unknowns: (basis 1 or 2, direction); a free handle is two unknowns along x and y
+    # a free handle is two unknowns (its x and y): eliminate them from the normal equations
+    # g11 V1 + g12 V2 = rb1, g12 V1 + g22 V2 = rb2 (V = the handle, or its length times its direction)
+    (g11, g12), (_, g22) = g.tolist()
+    det_g = g11 * g22 - g12 * g12
+    if det_g <= 1e-9 * g11 * g22:  # the two bases nearly proportional: the minimum-norm solution
+        return _solve_singular(g, rb, p0, p3, d0, d3, chord)
+    if d0 is not None:
+        l0 = float(g22 * (rb[0] @ d0) - g12 * (rb[1] @ d0)) / (float(d0 @ d0) * det_g)
+        p2 = (rb[1] - g12 * l0 * d0) / g22  # the free handle of the joint solution, before any fallback
+        return np.array([p0, p0 + _handle_length(l0, chord) * d0, p2, p3])
+    if d3 is not None:
+        l3 = float(g12 * (rb[0] @ d3) - g11 * (rb[1] @ d3)) / (float(d3 @ d3) * det_g)
+        p1 = (rb[0] + g12 * l3 * d3) / g11
+        return np.array([p0, p1, p3 - _handle_length(l3, chord) * d3, p3])
+    return np.array([p0, (g22 * rb[0] - g12 * rb[1]) / det_g, (g11 * rb[1] - g12 * rb[0]) / det_g, p3])
+
+
+def _solve_singular(g, rb, p0, p3, d0, d3, chord) -> np.ndarray:
+    """The solve of a free-handle system whose Gram matrix is (nearly) singular, by least squares."""
     eye = np.eye(2)
-    dirs = [d0[None]] if d0 is not None else [eye]
-    dirs.append((-d3)[None] if d3 is not None else eye)
+    dirs = [d0[None] if d0 is not None else eye, (-d3)[None] if d3 is not None else eye]
     basis = np.repeat([0, 1], [len(dirs[0]), len(dirs[1])])
     e = np.vstack(dirs)
-    a = g[np.ix_(basis, basis)] * (e @ e.T)
-    b = (rb[basis] * e).sum(axis=1)
-    sol = np.linalg.lstsq(a, b, rcond=None)[0]
+    sol = np.linalg.lstsq(g[np.ix_(basis, basis)] * (e @ e.T), (rb[basis] * e).sum(axis=1), rcond=None)[0]
     if d0 is not None:
         p1, rest = p0 + _handle_length(float(sol[0]), chord) * d0, sol[1:]
     else:
