@@ -54,76 +54,83 @@ def _handle_length(value: float, chord: float) -> float:
     return value if 0.0 < value < 2.0 * chord else chord / 3.0
 
 
-def _solve(pts_t: np.ndarray, cubic: np.ndarray, p0, p3, d0, d3) -> np.ndarray:
+def _solve(pts: np.ndarray, cubic: np.ndarray, p0, p3, d0, d3) -> np.ndarray:
     """Control polygon minimising sum |Q(t_i) - p_i|^2 with the given end constraints.
 
-    ``pts_t`` are the points as (2, n) rows, ``cubic`` the basis rows at their parameters; d0 and d3 are
-    the directions of travel at the ends (unit vectors) or None for a free handle.
+    ``pts`` are the points (n, 2), ``cubic`` the basis rows at their parameters; p0, p3 are (x, y) tuples,
+    d0 and d3 the directions of travel at the ends (unit (x, y) tuples) or None for a free handle. Two
+    products over the points give every sum the normal equations need; the 2 x 2 algebra is plain floats.
     """
-    b0, b1, b2, b3 = cubic
-    w0 = b0 + b1 if d0 is not None else b0  # a fixed-direction handle starts at its end point
-    w3 = b3 + b2 if d3 is not None else b3
-    r = pts_t - np.outer(p0, w0) - np.outer(p3, w3)
-    b12 = cubic[1:3]
-    g = b12 @ b12.T  # Gram matrix of b1, b2
-    rb = b12 @ r.T  # rb[i] = (b_i . rx, b_i . ry)
-    chord = float(np.hypot(p3[0] - p0[0], p3[1] - p0[1]))
+    (g10, g11, g12, g13), (g20, _, g22, g23) = (cubic[1:3] @ cubic.T).tolist()  # Gram rows of b1, b2
+    (c1x, c1y), (c2x, c2y) = (cubic[1:3] @ pts).tolist()
+    # a fixed-direction handle starts at its end point: its basis joins the end point's weight
+    v1, v2 = (g10 + g11, g20 + g12) if d0 is not None else (g10, g20)
+    u1, u2 = (g13 + g12, g23 + g22) if d3 is not None else (g13, g23)
+    (x0, y0), (x3, y3) = p0, p3
+    r1x, r1y = c1x - v1 * x0 - u1 * x3, c1y - v1 * y0 - u1 * y3  # b1 . (p - ends), b2 . (p - ends)
+    r2x, r2y = c2x - v2 * x0 - u2 * x3, c2y - v2 * y0 - u2 * y3
+    chord = float(np.hypot(x3 - x0, y3 - y0))
+    # normal equations g11 V1 + g12 V2 = r1, g12 V1 + g22 V2 = r2, V = a handle (free) or its length times
+    # its direction (fixed; the equation then projected on that direction)
+    det_g = g11 * g22 - g12 * g12
     if d0 is not None and d3 is not None:  # both tangents fixed (the common case): Cramer's rule on 2 x 2
-        e3 = -d3  # the end handle points back along the curve
-        a00, a11 = g[0, 0] * float(d0 @ d0), g[1, 1] * float(e3 @ e3)
-        a01 = g[0, 1] * float(d0 @ e3)
-        c0, c1 = float(rb[0] @ d0), float(rb[1] @ e3)
+        (ax, ay), (bx, by) = d0, d3
+        a00, a11 = g11 * (ax * ax + ay * ay), g22 * (bx * bx + by * by)
+        a01 = -g12 * (ax * bx + ay * by)
+        c0, c1 = r1x * ax + r1y * ay, -(r2x * bx + r2y * by)
         det = a00 * a11 - a01 * a01
         if abs(det) > 1e-12:
             l0, l3 = (c0 * a11 - a01 * c1) / det, (a00 * c1 - a01 * c0) / det
         else:
             l0, l3 = np.linalg.lstsq(np.array([[a00, a01], [a01, a11]]), np.array([c0, c1]), rcond=None)[0]
-        p1 = p0 + _handle_length(float(l0), chord) * d0
-        p2 = p3 + _handle_length(float(l3), chord) * e3
-        return np.array([p0, p1, p2, p3])
-    # a free handle is two unknowns (its x and y): eliminate them from the normal equations
-    # g11 V1 + g12 V2 = rb1, g12 V1 + g22 V2 = rb2 (V = the handle, or its length times its direction)
-    (g11, g12), (_, g22) = g.tolist()
-    det_g = g11 * g22 - g12 * g12
+        l0, l3 = _handle_length(float(l0), chord), _handle_length(float(l3), chord)
+        return np.array([p0, (x0 + l0 * ax, y0 + l0 * ay), (x3 - l3 * bx, y3 - l3 * by), p3])
     if det_g <= 1e-9 * g11 * g22:  # the two bases nearly proportional: the minimum-norm solution
-        return _solve_singular(g, rb, p0, p3, d0, d3, chord)
+        g, rb = np.array([[g11, g12], [g12, g22]]), np.array([[r1x, r1y], [r2x, r2y]])
+        return _solve_singular(g, rb, np.array(p0), np.array(p3), d0, d3, chord)
     if d0 is not None:
-        l0 = float(g22 * (rb[0] @ d0) - g12 * (rb[1] @ d0)) / (float(d0 @ d0) * det_g)
-        p2 = (rb[1] - g12 * l0 * d0) / g22  # the free handle of the joint solution, before any fallback
-        return np.array([p0, p0 + _handle_length(l0, chord) * d0, p2, p3])
+        ax, ay = d0
+        l0 = (g22 * (r1x * ax + r1y * ay) - g12 * (r2x * ax + r2y * ay)) / ((ax * ax + ay * ay) * det_g)
+        p2 = ((r2x - g12 * l0 * ax) / g22, (r2y - g12 * l0 * ay) / g22)  # the joint solution's free handle
+        l0 = _handle_length(l0, chord)
+        return np.array([p0, (x0 + l0 * ax, y0 + l0 * ay), p2, p3])
     if d3 is not None:
-        l3 = float(g12 * (rb[0] @ d3) - g11 * (rb[1] @ d3)) / (float(d3 @ d3) * det_g)
-        p1 = (rb[0] + g12 * l3 * d3) / g11
-        return np.array([p0, p1, p3 - _handle_length(l3, chord) * d3, p3])
-    return np.array([p0, (g22 * rb[0] - g12 * rb[1]) / det_g, (g11 * rb[1] - g12 * rb[0]) / det_g, p3])
+        bx, by = d3
+        l3 = (g12 * (r1x * bx + r1y * by) - g11 * (r2x * bx + r2y * by)) / ((bx * bx + by * by) * det_g)
+        p1 = ((r1x + g12 * l3 * bx) / g11, (r1y + g12 * l3 * by) / g11)
+        l3 = _handle_length(l3, chord)
+        return np.array([p0, p1, (x3 - l3 * bx, y3 - l3 * by), p3])
+    p1 = ((g22 * r1x - g12 * r2x) / det_g, (g22 * r1y - g12 * r2y) / det_g)
+    p2 = ((g11 * r2x - g12 * r1x) / det_g, (g11 * r2y - g12 * r1y) / det_g)
+    return np.array([p0, p1, p2, p3])
 
 
 def _solve_singular(g, rb, p0, p3, d0, d3, chord) -> np.ndarray:
     """The solve of a free-handle system whose Gram matrix is (nearly) singular, by least squares."""
     eye = np.eye(2)
-    dirs = [d0[None] if d0 is not None else eye, (-d3)[None] if d3 is not None else eye]
+    dirs = [np.array([d0]) if d0 is not None else eye, -np.array([d3]) if d3 is not None else eye]
     basis = np.repeat([0, 1], [len(dirs[0]), len(dirs[1])])
     e = np.vstack(dirs)
     sol = np.linalg.lstsq(g[np.ix_(basis, basis)] * (e @ e.T), (rb[basis] * e).sum(axis=1), rcond=None)[0]
     if d0 is not None:
-        p1, rest = p0 + _handle_length(float(sol[0]), chord) * d0, sol[1:]
+        p1, rest = p0 + _handle_length(float(sol[0]), chord) * np.array(d0), sol[1:]
     else:
         p1, rest = sol[:2], sol[2:]
-    p2 = p3 - _handle_length(float(rest[0]), chord) * d3 if d3 is not None else rest[:2]
+    p2 = p3 - _handle_length(float(rest[0]), chord) * np.array(d3) if d3 is not None else rest[:2]
     return np.array([p0, p1, p2, p3])
 
 
 def _newton_and_error(ctrl: np.ndarray, pts_t: np.ndarray, t: np.ndarray, bases):
     """Distance of every point to the curve at its parameter, and the parameters after one Newton step."""
     cubic, quad, lin = bases
+    dc = ctrl[1:] - ctrl[:-1]
     q = ctrl.T @ cubic - pts_t
-    d = 3.0 * (np.diff(ctrl, axis=0).T @ quad)
-    e = 6.0 * (np.diff(ctrl, n=2, axis=0).T @ lin)
-    num = (q * d).sum(axis=0)
-    den = (d * d).sum(axis=0) + (q * e).sum(axis=0)
-    safe = np.abs(den) > 1e-12
-    step = np.where(safe, num / np.where(safe, den, 1.0), 0.0)
-    out = np.clip(t - step, 0.0, 1.0)
+    d = (3.0 * dc.T) @ quad
+    e = (6.0 * (dc[1:] - dc[:-1]).T) @ lin
+    num = np.einsum("ij,ij->j", q, d)
+    den = np.einsum("ij,ij->j", d, d) + np.einsum("ij,ij->j", q, e)
+    step = num / np.where(np.abs(den) > 1e-12, den, np.inf)  # no step where the derivative vanishes
+    out = np.minimum(np.maximum(t - step, 0.0), 1.0)
     return np.hypot(q[0], q[1]), np.maximum.accumulate(out)
 
 
@@ -148,19 +155,19 @@ def distances_to_curve(control: np.ndarray, points: np.ndarray) -> np.ndarray:
 def fit_cubic(points, p0, p3, d0=None, d3=None, rounds: int = 4, tolerance: float = 0.0) -> CubicFit:
     """Fit one cubic from p0 to p3 to the points (p0 and p3 need not be among them)."""
     pts = np.asarray(points, float)
-    p0 = np.array([float(p0[0]), float(p0[1])])
-    p3 = np.array([float(p3[0]), float(p3[1])])
-    d0 = None if d0 is None else np.asarray(d0, float)
-    d3 = None if d3 is None else np.asarray(d3, float)
+    p0 = (float(p0[0]), float(p0[1]))
+    p3 = (float(p3[0]), float(p3[1]))
+    d0 = None if d0 is None else (float(d0[0]), float(d0[1]))
+    d3 = None if d3 is None else (float(d3[0]), float(d3[1]))
     if len(pts) == 0:
-        ctrl = _solve(np.zeros((2, 0)), np.zeros((4, 0)), p0, p3, d0, d3)
+        ctrl = _solve(np.zeros((0, 2)), np.zeros((4, 0)), p0, p3, d0, d3)
         return CubicFit(ctrl, 0.0, 0, np.zeros(0))
     pts_t = np.ascontiguousarray(pts.T)
     t = chord_parameters(np.vstack([p0, pts, p3]))[1:-1]
     best = None
     for _ in range(rounds + 1):
         bases = _bases(t)
-        ctrl = _solve(pts_t, bases[0], p0, p3, d0, d3)
+        ctrl = _solve(pts, bases[0], p0, p3, d0, d3)
         # the distance at the point's own parameter bounds the true distance from above: cheap and enough
         # to accept; the true distance is measured once, for the best fit, when that bound is too high
         err, t_next = _newton_and_error(ctrl, pts_t, t, bases)
