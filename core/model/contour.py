@@ -111,6 +111,13 @@ class Contour:
                 if isinstance(value, float) and not math.isfinite(value):
                     raise ValueError(f"segment parameter {key}={value} is not finite")
 
+    @property
+    def is_lone_point(self) -> bool:
+        """A closed one-node contour whose segment is a line: a single on-curve point, as TrueType fonts
+        keep for their hinting programs (DejaVu Sans "u", "dotlessi"). fontTools draws it as moveTo +
+        closePath and FontForge keeps it; its one segment is the zero-length line from the node to itself."""
+        return self.closed and len(self.nodes) == 1 and self.segments[0].kind == SegmentKind.LINE
+
     def segment_ends(self, i: int) -> tuple[Node, Node]:
         """The nodes at the start and end of segment i."""
         return self.nodes[i], self.nodes[(i + 1) % len(self.nodes)]

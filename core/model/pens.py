@@ -43,7 +43,7 @@ def draw_glyph(glyph: Glyph, pen: Any) -> None:
     """Draw the glyph's contours and components into a fontTools segment pen."""
     adapter = PointToSegmentPen(pen)
     for contour in glyph.contours:
-        if contour.closed and len(contour.nodes) == 1 and contour.segments[0].kind == SegmentKind.LINE:
+        if contour.is_lone_point:
             pen.moveTo(contour.nodes[0].pos)  # a closed lone point, which the adapter would draw open
             pen.closePath()
         else:

@@ -57,8 +57,8 @@ def plan(contour: Contour) -> Plan:
     contour.validate()
     s = settings(contour)
     n, nseg = len(contour.nodes), len(contour.segments)
-    if n < 2 and not _is_spline_loop(contour):
-        raise ValueError("a contour needs at least two nodes")
+    if n < 2 and not (_is_spline_loop(contour) or contour.is_lone_point):
+        raise ValueError("a contour needs at least two nodes (or one, as a closed lone point)")
     v, w = np.full(nseg, 3.0), np.full(nseg, 3.0)
     fixed, arcs, specs = [], [], {}
     for i, seg in enumerate(contour.segments):

@@ -33,7 +33,9 @@ def _positions(contour: Contour) -> np.ndarray:
 
 def build_contour(contour: Contour) -> list:
     """One curve of core.geometry per segment, in order: Line, Bezier or RationalBezier (conics: degree 2),
-    and a CurveChain of quadratics for a quadratic segment of several handles (a TrueType run).
+    and a CurveChain of quadratics for a quadratic segment of several handles (a TrueType run). A lone point
+    (``Contour.is_lone_point``, a TrueType hinting anchor) is one zero-length Line, which the curve protocol
+    handles (curvature 0, no extrema, one flattened point pair).
 
     Rational cubics whose weights all come out 1 (v = w = 3) are returned as polynomial Béziers, so they
     export exactly (digest §14). Bad input (coincident nodes, impossible arcs, parameters out of range, a g2

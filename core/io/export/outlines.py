@@ -4,7 +4,7 @@ One pass per glyph, in this order, so each step sees what the previous one guara
 
 1. draw the glyph with its components decomposed (TrueType keeps pure composites as references);
 2. close open contours and drop degenerate ones (fewer than three points, or no area), with a warning
-   naming the glyph;
+   naming the glyph; lone points (one-point contours, hinting anchors) are dropped with a warning too;
 3. remove overlaps with skia-pathops, which also orients the result (outer contours clockwise for
    TrueType, counter-clockwise for CFF); with ``keep_overlaps`` the glyph keeps its fill as drawn and is
    only turned as a whole to the format's direction;
@@ -115,6 +115,16 @@ def split_contours(ops: Ops) -> list[Ops]:
             continue
         contours[-1].append((op, args))
     return contours
+
+
+def is_lone_point(ops: Ops) -> bool:
+    """Whether the closed contour is a single on-curve point (``moveTo`` + ``closePath``).
+
+    TrueType fonts keep such points as anchors for their hinting programs (DejaVu Sans has 14). The
+    export writes no hinting programs, and fontTools' TTGlyphPen, the glyf writer (as in ufo2ft), drops
+    one-point paths as anchors; CFF has no use for them. So both formats drop them, naming the glyph.
+    """
+    return len(ops) == 2 and ops[0][0] == "moveTo" and ops[1][0] == "closePath"
 
 
 def _close(ops: Ops) -> Ops:
@@ -256,6 +266,9 @@ def glyph_outline(
     for ops in split_contours(rec.value):
         is_open = ops[-1][0] != "closePath"
         ops = _close(ops)
+        if is_lone_point(ops):
+            warn(f"glyph {glyph.name!r}: lone point at {_fmt(ops[0][1][0])} dropped (a hinting anchor)")
+            continue
         if _points(ops) < 3 or not encloses_area(ops):
             start = _fmt(ops[0][1][0])
             warn(f"glyph {glyph.name!r}: degenerate contour at {start} (no area) dropped")
