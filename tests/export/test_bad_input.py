@@ -15,7 +15,8 @@ def test_degenerate_contour_is_dropped_with_a_warning_naming_the_glyph(font, tmp
     dot = Contour([Node(5, 5)], [Segment()])
     font.glyphs["H"].contours += [flat, dot]
     report = build_font(font, tmp_path / "d.otf")
-    assert sum("'H'" in w and "degenerate" in w for w in report.warnings) == 2
+    assert sum("'H'" in w and "degenerate" in w for w in report.warnings) == 1
+    assert sum("'H'" in w and "lone point at (5, 5)" in w for w in report.warnings) == 1
     tt = validate_font(report.path)
     assert tt["CFF "].cff.topDictIndex[0].CharStrings["H"] is not None
 
