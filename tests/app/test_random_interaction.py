@@ -7,6 +7,10 @@ from __future__ import annotations
 import random
 
 from PyQt6.QtCore import QPoint, Qt
+from PyQt6.QtGui import QColor, QImage
+
+from app.background import fitted_transform, store_image
+from core.model import ImageRef
 
 SEED = 20261212
 ACTIONS = 900  # one to six Qt events each (2.8 on average): about 2500 events
@@ -55,6 +59,13 @@ def check_valid(canvas) -> None:
 def test_random_session_keeps_the_model_valid_and_undoes_to_the_original(qtbot, glyph_window, ui):
     rng = random.Random(SEED)
     canvas = glyph_window.canvas
+    backdrop = QImage(64, 64, QImage.Format.Format_RGB32)  # something for the image tool to move
+    backdrop.fill(QColor("gray"))
+    font = glyph_window.doc.font
+    canvas.glyph.image = ImageRef(
+        store_image(font, backdrop, "backdrop"), fitted_transform(font, backdrop), 0.5
+    )
+    canvas.scene.rebuild()
     original = canvas.glyph.copy()
     stack = glyph_window.doc.undo_stack
 
