@@ -75,12 +75,13 @@ def timed(cmd: list[str], runs: int) -> float:
 
 
 def worst(model, path: Path) -> str:
+    """The largest deviation, and the glyphs beyond the TrueType tolerance (2 units per 1000 em)."""
     deviation = font_deviation(model, TTFont(path))
-    far = sorted((d, u) for u, d in deviation.items() if d > 1.0)
+    limit = 2 * model.info.units_per_em / 1000
+    far = sorted((d, u) for u, d in deviation.items() if d > limit)
     tail = ", ".join(f"U+{u:04X} {d:.1f}" for d, u in far[-3:])
-    return f"max {max(deviation.values()):.2f} units, {len(far)} glyphs > 1 unit" + (
-        f" ({tail})" if far else ""
-    )
+    summary = f"max {max(deviation.values()):.2f} units, {len(far)} glyphs beyond {limit:g}"
+    return summary + (f" ({tail})" if far else "")
 
 
 def main() -> None:
