@@ -143,3 +143,13 @@ def test_double_click_opens_the_glyph_and_edits_redraw_its_cell(qtbot, font_wind
     assert len(font_window.doc.font.glyphs["A"].contours) == 1
     drawn = grid.viewport().grab(outline_box).toImage()
     assert ink(drawn) > ink(blank) + 0.05
+
+
+def test_glyphsmith_on_a_file_that_is_not_a_font_says_so_and_exits_2(tmp_path, capsys):
+    from app.main import main
+
+    bad = tmp_path / "notes.ufo"
+    bad.write_text("not a font")
+    assert main([str(bad)]) == 2
+    message = capsys.readouterr().err.strip()
+    assert message.startswith("glyphsmith: ") and str(bad) in message and "\n" not in message
