@@ -15,3 +15,10 @@ Modules:
   app/canvas/shape_handles.py, calls ``handle_position`` / ``set_handle``);
 - ``chain`` and ``fit`` error-bounded fitting of polygonal chains (§2), used by core.capture.aspline_fit.
 """
+
+from core.aspline.handles import reversed_segment
+from core.model.contour import SegmentKind, register_reverser
+
+# Contour.reversed (core.model) reverses A-spline segments with this: the same curve as a member of the
+# reversed edge's family (the model cannot know the families, and must not import this package).
+register_reverser(SegmentKind.ASPLINE, reversed_segment)

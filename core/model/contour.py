@@ -10,6 +10,7 @@ in ``core.splines`` turns a contour into curve segments of ``core.geometry``.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from enum import StrEnum
 
@@ -128,7 +129,9 @@ class Contour:
         )
 
     def reversed(self) -> Contour:
-        """The same outline drawn the other way round (handles reversed; rational cubic v and w swapped)."""
+        """The same outline drawn the other way round, each segment reversed by its kind's reverser
+        (``SEGMENT_REVERSERS``): handles in reverse order, rational cubic v and w swapped, and for kinds
+        defined in other packages whatever their reverser computes. ValueError for a kind with none."""
         n = len(self.nodes)
         if n == 0:
             return self.copy()
@@ -140,13 +143,42 @@ class Contour:
             segs = list(reversed(self.segments))
         out = []
         for k, s in enumerate(segs):
-            if s.kind is SegmentKind.ASPLINE:  # the same curve as a member of the reversed edge's family
-                from core.aspline.handles import reversed_segment
-
-                out.append(reversed_segment(nodes[(k + 1) % n].pos, nodes[k].pos, s))
-                continue
-            params = dict(s.params)
-            if "v" in params or "w" in params:
-                params["v"], params["w"] = s.params.get("w", 3.0), s.params.get("v", 3.0)
-            out.append(Segment(s.kind, list(reversed(s.handles)), params))
+            reverser = SEGMENT_REVERSERS.get(s.kind)
+            if reverser is None:
+                raise ValueError(f"no reverser registered for {s.kind} segments (see register_reverser)")
+            out.append(reverser(nodes[(k + 1) % n].pos, nodes[k].pos, s))
         return Contour(nodes, out, self.closed, dict(self.params))
+
+
+SegmentReverser = Callable[[Point, Point, Segment], Segment]
+
+
+def _reversed_plain(start: Point, end: Point, segment: Segment) -> Segment:
+    """Handles in reverse order and shape parameters v and w swapped (the rational cubic (3.4) of Sarfraz
+    is symmetric under t -> 1 - t with v and w exchanged); other params (a conic's weight) unchanged."""
+    params = dict(segment.params)
+    if "v" in params or "w" in params:
+        params["v"], params["w"] = segment.params.get("w", 3.0), segment.params.get("v", 3.0)
+    return Segment(segment.kind, list(reversed(segment.handles)), params)
+
+
+# Segment kind -> function of (start, end, segment) giving the segment from ``end`` to ``start`` that
+# draws the same curve. The model fills in the kinds whose params it defines; a package that defines a
+# kind's params (core.aspline: A-spline families, whose parameters change meaning under reversal)
+# registers its reverser when imported. So the model depends on no geometry or spline package, and a
+# kind nobody registered is an error rather than a silently different curve.
+SEGMENT_REVERSERS: dict[SegmentKind, SegmentReverser] = {
+    kind: _reversed_plain
+    for kind in (
+        SegmentKind.LINE,
+        SegmentKind.CUBIC,
+        SegmentKind.QUADRATIC,
+        SegmentKind.CONIC,
+        SegmentKind.RATIONAL_CUBIC,
+    )
+}
+
+
+def register_reverser(kind: SegmentKind, reverser: SegmentReverser) -> None:
+    """Make ``Contour.reversed`` reverse segments of ``kind`` with ``reverser``."""
+    SEGMENT_REVERSERS[kind] = reverser
