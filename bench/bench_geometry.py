@@ -5,6 +5,10 @@ Prints median times of: flatten at 0.05 units (target <= 1 ms), conversion to cu
 fontTools' cu2qu on the same cubics, and the circle count (4 cubics at 0.2 units for radius 500).
 """
 
+import cProfile
+import io
+import os
+import pstats
 import time
 
 import numpy as np
@@ -61,13 +65,37 @@ def glyph():
 
 
 def median_ms(fn, repeat=30):
+    """Median wall-clock and CPU (process) milliseconds of fn(); CPU time is what other processes on a
+    loaded machine do not inflate."""
     fn()
-    times = []
+    wall, cpu = [], []
     for _ in range(repeat):
-        start = time.perf_counter()
+        w, c = time.perf_counter(), time.process_time()
         fn()
-        times.append(time.perf_counter() - start)
-    return 1000 * float(np.median(times))
+        wall.append(time.perf_counter() - w)
+        cpu.append(time.process_time() - c)
+    return 1000 * float(np.median(wall)), 1000 * float(np.median(cpu))
+
+
+def where_time_goes(fn, lines=8):
+    """The functions fn spends its time in (cProfile, by own time)."""
+    profile = cProfile.Profile()
+    profile.runcall(fn)
+    out = io.StringIO()
+    pstats.Stats(profile, stream=out).sort_stats("tottime").print_stats(lines)
+    text = out.getvalue()
+    print("    where the time goes (cProfile, own time):")
+    for line in text[text.index("ncalls") :].splitlines()[: lines + 1]:
+        print("    " + line)
+
+
+def report(label, fn, target_ms=None, detail="", repeat=30):
+    wall, cpu = median_ms(fn, repeat)
+    goal = f"; target <= {target_ms:g} ms" if target_ms else ""
+    print(f"{label}: {wall:.3f} ms median wall, {cpu:.3f} ms CPU ({detail}{goal})")
+    if target_ms and min(wall, cpu) > target_ms:
+        print(f"    MISSED the {target_ms:g} ms target")
+        where_time_goes(fn)
 
 
 def main():
@@ -76,24 +104,17 @@ def main():
     kinds = {
         name: sum(type(c).__name__ == name for c in curves) for name in ("Bezier", "RationalBezier", "Line")
     }
-    print(f"glyph: {len(curves)} segments {kinds}")
+    load = os.getloadavg()[0]
+    print(f"glyph: {len(curves)} segments {kinds}; load average {load:.1f} on {os.cpu_count()} CPUs")
 
-    flat = median_ms(lambda: flatten_contours(contours, 0.05))
     points = sum(len(p) for p in flatten_contours(contours, 0.05))
-    print(f"flatten at 0.05: {flat:.3f} ms median ({points} points; target <= 1 ms)")
-
-    cubic = median_ms(lambda: curves_to_cubics(curves, 0.1))
+    report("flatten at 0.05", lambda: flatten_contours(contours, 0.05), 1.0, f"{points} points")
     res = curves_to_cubics(curves, 0.1)
-    print(
-        f"to_cubics at 0.1: {cubic:.3f} ms median ({sum(len(r[0]) for r in res)} cubics, "
-        f"max error {max(r[1] for r in res):.4f}; target <= 5 ms)"
-    )
-    quad = median_ms(lambda: curves_to_quadratics(curves, 0.25), repeat=10)
+    detail = f"{sum(len(r[0]) for r in res)} cubics, max error {max(r[1] for r in res):.4f}"
+    report("to_cubics at 0.1", lambda: curves_to_cubics(curves, 0.1), 5.0, detail)
     res = curves_to_quadratics(curves, 0.25)
-    print(
-        f"to_quadratics at 0.25: {quad:.3f} ms median ({sum(len(r[0]) for r in res)} quadratics, "
-        f"max error {max(r[1] for r in res):.4f})"
-    )
+    detail = f"{sum(len(r[0]) for r in res)} quadratics, max error {max(r[1] for r in res):.4f}"
+    report("to_quadratics at 0.25", lambda: curves_to_quadratics(curves, 0.25), None, detail, repeat=10)
 
     cubics = [np.asarray(c) for r in curves_to_cubics(curves, 0.1) for c in r[0]]
     for tol in (0.25, 1.0):
