@@ -21,7 +21,8 @@ import numpy as np
 
 from core.geometry import bernstein
 
-SAMPLES = 20  # interior samples per piece (the error is measured at 2 * SAMPLES + 1 interleaved points)
+SAMPLES = 16  # interior samples per piece: the error is measured at 2 * SAMPLES + 1 interleaved points,
+# the parabola through the largest and its neighbours puts the peak within 0.2% (tests/geometry)
 ORDER = {3: 6.0, 2: 4.0}  # how the error of one piece shrinks with its length
 MAX_PIECES = 4096
 RELATIVE_FLOOR = 1e-9  # a tolerance below this fraction of the curve size is lost in rounding
