@@ -15,7 +15,8 @@ def test_degenerate_contour_is_dropped_with_a_warning_naming_the_glyph(font, tmp
     dot = Contour([Node(5, 5)], [Segment()])
     font.glyphs["H"].contours += [flat, dot]
     report = build_font(font, tmp_path / "d.otf")
-    assert sum("'H'" in w and "degenerate" in w for w in report.warnings) == 2
+    assert sum("'H'" in w and "degenerate" in w for w in report.warnings) == 1
+    assert sum("'H'" in w and "lone point at (5, 5)" in w for w in report.warnings) == 1
     tt = validate_font(report.path)
     assert tt["CFF "].cff.topDictIndex[0].CharStrings["H"] is not None
 
@@ -97,3 +98,18 @@ def test_a_failure_while_writing_leaves_no_partial_file(font, tmp_path, monkeypa
 def test_a_missing_output_folder_fails_clearly(font, tmp_path):
     with pytest.raises(GlyphsmithError, match="folder does not exist"):
         build_font(font, tmp_path / "missing-folder" / "x.otf")
+
+
+def test_coordinates_beyond_16_bits_fail_clearly_naming_the_glyph(font, tmp_path, shapes):
+    font.add_glyph(Glyph("huge", [0x42], 500, [shapes.rect(0, 0, 40000, 100)]))
+    for fmt in ("otf", "ttf"):
+        with pytest.raises(GlyphsmithError, match="glyph 'huge': point \\(40000, "):
+            build_font(font, tmp_path / f"h.{fmt}")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_an_empty_font_builds_with_notdef_and_space(tmp_path, validate_font):
+    from core.model import Font
+
+    tt = validate_font(build_font(Font(), tmp_path / "empty.otf").path)
+    assert tt.getGlyphOrder() == [".notdef", "space"]
