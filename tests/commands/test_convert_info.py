@@ -116,3 +116,16 @@ def test_unwritable_output_format_is_refused_before_reading(tmp_path, capsys):
     assert main(["convert", str(SAMPLE), "-o", str(tmp_path / "x.woff")]) == 2
     assert "cannot write '.woff'" in capsys.readouterr().err
     assert os.listdir(tmp_path) == []
+
+
+def test_output_cut_short_by_the_reader_ends_quietly():
+    """`glyphsmith check FONT | head`: the reader closes the pipe; no traceback, no error line."""
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "app", "check", str(SAMPLE)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        cwd=ROOT,
+    )
+    proc.stdout.close()  # no reader at all: the first write meets a broken pipe
+    _, err = proc.communicate(timeout=60)
+    assert b"Traceback" not in err and b"BrokenPipe" not in err
