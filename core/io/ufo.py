@@ -5,7 +5,8 @@ values), as are glyph order, kerning, groups, features, lib, images, data, and p
 anchors, guidelines, image reference, note and lib. What UFO cannot say (conic and rational cubic segments,
 their parameters, g2 nodes, contour scheme settings) goes into the glyph lib under ``LIB_KEY`` while the
 .glif points hold the cubic equivalent. On reading, that lib data is used only if it still draws exactly the
-points in the file; otherwise another editor changed the outline, the points win, and a warning says so.
+points in the file (recognised at once by a fingerprint of the points written with it, else by drawing it
+again); otherwise another editor changed the outline, the points win, and a warning says so.
 
 Only the default layer is read and written. Saving is atomic: the whole UFO is written to a temporary
 sibling directory and swapped in by renames, so an interrupted save leaves the previous UFO as it was.
@@ -13,6 +14,7 @@ sibling directory and swapped in by renames, so an interrupted save leaves the p
 
 from __future__ import annotations
 
+import hashlib
 import math
 import os
 import shutil
@@ -35,6 +37,9 @@ from core.model.contour import NodeType, SegmentKind
 from core.model.pens import IMPLIED_NODE, SPLINE_KINDS, ModelPointPen, PenPoint, contour_points, draw_points
 
 LIB_KEY = "org.glyphsmith.contours"
+# A fingerprint of the .glif points written beside LIB_KEY: when the file's points still have it, the lib data
+# is known to draw them without re-deriving every conic and rational cubic (what made large fonts open slowly).
+POINTS_KEY = "org.glyphsmith.pointsDigest"
 IMAGE_OPACITY_KEY = "org.glyphsmith.imageOpacity"
 GLYPH_ORDER_KEY = "public.glyphOrder"
 
@@ -168,8 +173,9 @@ def _glyph_from_ufo(source: ufo.Glyph, messages: list[str]) -> Glyph:
     lib = _plain(dict(source.lib))
     contours = pen.contours
     stored = lib.pop(LIB_KEY, None)
+    digest = lib.pop(POINTS_KEY, None)
     if stored is not None:
-        contours = _stored_contours(source, stored, contours, messages)
+        contours = _stored_contours(source, stored, digest, contours, messages)
     opacity = lib.pop(IMAGE_OPACITY_KEY, 1.0)
     image = None
     if source.image.fileName is not None:
@@ -198,11 +204,14 @@ def _guideline_from_ufo(g: ufo.Guideline) -> Guideline:
 
 
 def _stored_contours(
-    source: ufo.Glyph, stored: Any, from_points: list[Contour], messages: list[str]
+    source: ufo.Glyph, stored: Any, digest: Any, from_points: list[Contour], messages: list[str]
 ) -> list[Contour]:
     """The contours from the lib data if they still draw the file's points; else the points, and a warning."""
+    in_file = _glif_points(source)
     try:
         contours = [_contour_from_lib(c) for c in stored]
+        if digest is not None and digest == _points_digest(in_file):
+            return contours
         drawn = [contour_points(c) for c in contours]
     except (ValueError, TypeError, KeyError, IndexError, AttributeError) as exc:
         messages.append(
@@ -210,7 +219,6 @@ def _stored_contours(
             "using the points in the file"
         )
         return from_points
-    in_file = [[((p.x, p.y), p.segmentType, p.smooth) for p in c] for c in source.contours]
     if not _same_points(drawn, in_file):
         messages.append(
             f"glyph {source.name!r}: outline was changed by another editor; using the points in the file "
@@ -218,6 +226,16 @@ def _stored_contours(
         )
         return from_points
     return contours
+
+
+def _glif_points(glyph: ufo.Glyph) -> list[list[PenPoint]]:
+    return [[((p.x, p.y), p.segmentType, p.smooth) for p in c] for c in glyph.contours]
+
+
+def _points_digest(points: list[list[PenPoint]]) -> str:
+    """A fingerprint of a glyph's points, coordinates to 1e-4 units (well inside what a .glif keeps)."""
+    text = repr([[(round(x, 4), round(y, 4), t, s) for (x, y), t, s in c] for c in points])
+    return hashlib.sha1(text.encode()).hexdigest()
 
 
 def _same_points(a: list[list[PenPoint]], b: list[list[PenPoint]]) -> bool:
@@ -305,6 +323,7 @@ def _glyph_to_ufo(glyph: Glyph, target: ufo.Glyph) -> None:
         target.lib[IMAGE_OPACITY_KEY] = glyph.image.opacity
     if any(_needs_lib(c) for c in glyph.contours):
         target.lib[LIB_KEY] = [_contour_to_lib(c) for c in glyph.contours]
+        target.lib[POINTS_KEY] = _points_digest(_glif_points(target))
 
 
 def _needs_lib(contour: Contour) -> bool:

@@ -7,7 +7,7 @@ from fontTools.ufoLib import glifLib
 
 from core.errors import GlyphsmithError
 from core.io import ufo
-from core.io.ufo import LIB_KEY, read_font, write_font
+from core.io.ufo import LIB_KEY, POINTS_KEY, read_font, write_font
 from core.model import Contour, Glyph, Node, NodeType, Segment, SegmentKind
 
 
@@ -115,6 +115,26 @@ def test_points_moved_by_another_editor_win_with_a_warning(tmp_path):
     assert glyph.contours[0].nodes[0].x == -50
     assert glyph.contours[0].nodes[1].type == NodeType.SMOOTH  # g2 lived in the lib; the file says smooth
     assert font.glyphs["d"].contours[0].params == {"continuity": "c2"}
+
+
+def test_unchanged_points_are_recognised_without_drawing_the_lib_data_again(tmp_path, monkeypatch):
+    read_font_with(designed_glyph(), tmp_path)
+
+    def never(_contour):
+        raise AssertionError("lib data re-drawn although the points carry their fingerprint")
+
+    monkeypatch.setattr("core.io.ufo.contour_points", never)
+    warnings: list[str] = []
+    assert read_font(tmp_path / "d.ufo", warnings).glyphs["d"] == designed_glyph() and warnings == []
+
+
+def test_lib_data_without_a_fingerprint_is_checked_by_drawing_it(tmp_path):
+    read_font_with(designed_glyph(), tmp_path)
+    other = ufoLib2.Font.open(tmp_path / "d.ufo")
+    del other["d"].lib[POINTS_KEY]
+    other.save()
+    warnings: list[str] = []
+    assert read_font(tmp_path / "d.ufo", warnings).glyphs["d"] == designed_glyph() and warnings == []
 
 
 def test_unreadable_lib_data_falls_back_to_the_points(tmp_path):
