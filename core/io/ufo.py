@@ -38,7 +38,7 @@ from core.model.pens import IMPLIED_NODE, SPLINE_KINDS, ModelPointPen, PenPoint,
 
 LIB_KEY = "org.glyphsmith.contours"
 # A fingerprint of the .glif points written beside LIB_KEY: when the file's points still have it, the lib data
-# is known to draw them without re-deriving every conic and rational cubic (what made large fonts open slowly).
+# is known to draw them without re-deriving every conic and rational cubic (large fonts opened slowly).
 POINTS_KEY = "org.glyphsmith.pointsDigest"
 IMAGE_OPACITY_KEY = "org.glyphsmith.imageOpacity"
 GLYPH_ORDER_KEY = "public.glyphOrder"
