@@ -63,8 +63,6 @@ def glyph_path(font: Font, name: str, depth: int = 0) -> QPainterPath:
     path = QPainterPath()
     path.setFillRule(Qt.FillRule.WindingFill)
     for contour in glyph.contours:
-        if len(contour.nodes) < 2:
-            continue
         try:
             curves = build_contour(contour)
         except ValueError:
