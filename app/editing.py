@@ -10,6 +10,7 @@ import math
 
 import numpy as np
 
+from core.aspline.segment import make_segment
 from core.geometry import CurveChain, RationalBezier
 from core.model import Contour, Glyph, Node, NodeType, Segment, SegmentKind
 
@@ -249,7 +250,9 @@ def _tangent_apex(p0, d0, p1, d1) -> tuple[float, float] | None:
 
 def convert_segment(contour: Contour, seg_index: int, kind: SegmentKind, curve) -> None:
     """Change a segment's kind, keeping its shape as far as the new kind can: end tangents are taken from
-    the current curve (Hermite handles for a cubic, the tangents' intersection as a conic's apex)."""
+    the current curve (Hermite handles for a cubic, the tangents' intersection as a conic's apex, the
+    fitting G1 rectangle family of an A-spline, Bajaj-Xu III Thms 5.1/5.2). Raises DegenerateEdge
+    (a ValueError) when the end tangents admit no A-spline, leaving the contour unchanged."""
     seg = contour.segments[seg_index]
     if seg.kind == kind:
         return
@@ -260,6 +263,8 @@ def convert_segment(contour: Contour, seg_index: int, kind: SegmentKind, curve) 
         new = Segment(SegmentKind.LINE)
     elif kind == SegmentKind.RATIONAL_CUBIC:
         new = Segment(SegmentKind.RATIONAL_CUBIC, [], {"v": 3.0, "w": 3.0})
+    elif kind == SegmentKind.ASPLINE:
+        new = make_segment(start.pos, end.pos, tuple(d0), tuple(d1))
     elif kind == SegmentKind.CUBIC:
         h0, h1 = p0 + d0 / 3.0, p1 - d1 / 3.0
         new = Segment(SegmentKind.CUBIC, [tuple(map(float, h0)), tuple(map(float, h1))])

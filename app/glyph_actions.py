@@ -1,13 +1,16 @@
 """The edits a glyph window offers from its menus, shortcuts and context menu, on the canvas selection.
 
-Each is one undo step. "Selected segments" are those whose two end nodes are selected (as in Glyphs
-and RoboFont), or the segment under the mouse for a context menu.
+Each is one undo step; an edit the geometry does not allow (an A-spline on end tangents no family
+fits) is refused with a status-bar message and changes nothing. "Selected segments" are those whose
+two end nodes are selected (as in Glyphs and RoboFont), or the segment under the mouse for a context
+menu.
 """
 
 from __future__ import annotations
 
 from app import editing
 from app.canvas.canvas import GlyphCanvas
+from core.aspline.cell import DegenerateEdge
 from core.model import NodeType, SegmentKind
 
 SEGMENT_LABELS = {
@@ -16,6 +19,7 @@ SEGMENT_LABELS = {
     SegmentKind.QUADRATIC: "Quadratic Bézier",
     SegmentKind.CONIC: "Conic Arc",
     SegmentKind.RATIONAL_CUBIC: "Rational Cubic",
+    SegmentKind.ASPLINE: "A-spline",
 }
 NODE_LABELS = {NodeType.CORNER: "Corner", NodeType.SMOOTH: "Smooth", NodeType.G2: "G2 (Curvature)"}
 
@@ -44,9 +48,13 @@ def set_segment_kind(
 ) -> None:
     segments = selected_segments(canvas) if segments is None else segments
     curves = {key: canvas.scene.curve(*key) for key in segments}
-    with canvas.edit(f"Make {SEGMENT_LABELS[kind]}"):
-        for (ci, si), curve in curves.items():
-            editing.convert_segment(canvas.glyph.contours[ci], si, kind, curve)
+    try:
+        with canvas.edit(f"Make {SEGMENT_LABELS[kind]}"):
+            for (ci, si), curve in curves.items():
+                editing.convert_segment(canvas.glyph.contours[ci], si, kind, curve)
+    except DegenerateEdge as error:  # canvas.edit has put the glyph back
+        canvas.statusMessage.emit(f"cannot make {SEGMENT_LABELS[kind]}: {error}")
+        return
     canvas.selection.handles.clear()
 
 

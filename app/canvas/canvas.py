@@ -42,6 +42,7 @@ class GlyphCanvas(QWidget):
     selectionChanged = pyqtSignal()
     viewChanged = pyqtSignal()  # zoom or pan
     readoutChanged = pyqtSignal(str)  # a live value while dragging (e.g. "v = 3.40")
+    statusMessage = pyqtSignal(str)  # a one-off message for the status bar (e.g. why an edit was refused)
     geometryChanged = pyqtSignal()  # the glyph changed live, during a drag
     imageDropped = pyqtSignal(str)  # an image file was dropped on the canvas
 

@@ -1,7 +1,8 @@
 """The inspector: exact values of the glyph, the selected node, segment and contour, editable.
 
 It shows the advance width and unicode of the glyph; x, y and type of a single selected node; kind and
-shape parameters (v and w of a rational cubic, the weight of a conic) of the selected segment; the
+shape parameters (v and w of a rational cubic, the weight of a conic; an A-spline's family and free
+parameter, read-only, as its knob on the canvas sets them) of the selected segment; the
 scheme (C1 local or C2 global, tangent method) of the contour. Values follow live drags; every edit
 made here is one undo step.
 """
@@ -21,6 +22,7 @@ from PyQt6.QtWidgets import (
 
 from app import glyph_actions as actions
 from app.canvas.shape_handles import WEIGHT_RANGE, tension_range
+from core.aspline.segment import family_of
 from core.model import NodeType, SegmentKind
 from core.splines import TANGENT_METHODS
 
@@ -32,6 +34,19 @@ def _spin(low: float, high: float, decimals: int, step: float) -> QDoubleSpinBox
     box.setSingleStep(step)
     box.setKeyboardTracking(False)
     return box
+
+
+def aspline_family_text(seg) -> str:
+    """The family of an A-spline segment by its Bajaj-Xu III theorem, join, cell and inflections."""
+    family = family_of(seg)
+    cell = "rectangle" if family.rectangle else "parallelogram"
+    shape = "convex" if family.convex else "one inflection"
+    return f"Thm {family.value}: G{family.continuity}, {cell}, {shape}"
+
+
+def aspline_parameter_text(seg) -> str:
+    name = family_of(seg).parameter
+    return f"{name} = {seg.params.get(name, float('nan')):.4f}"
 
 
 class Inspector(QDockWidget):
@@ -73,6 +88,9 @@ class Inspector(QDockWidget):
         form.addRow("v (tension at start)", self.v_box)
         form.addRow("w (tension at end)", self.w_box)
         form.addRow("Conic weight", self.weight_box)
+        self.family_label, self.free_label = QLabel(), QLabel()
+        form.addRow("A-spline family", self.family_label)
+        form.addRow("Free parameter", self.free_label)
         layout.addWidget(self.segment_box)
 
         self.contour_box = QGroupBox("Contour")
@@ -147,6 +165,8 @@ class Inspector(QDockWidget):
                     box.setRange(low, high)
                     box.setValue(seg.params.get(key, 3.0))
                 self.weight_box.setValue(seg.params.get("weight", 1.0))
+            self.family_label.setText(aspline_family_text(seg) if kind == SegmentKind.ASPLINE else "")
+            self.free_label.setText(aspline_parameter_text(seg) if kind == SegmentKind.ASPLINE else "")
             self.v_box.setEnabled(kind == SegmentKind.RATIONAL_CUBIC)
             self.w_box.setEnabled(kind == SegmentKind.RATIONAL_CUBIC)
             self.weight_box.setEnabled(kind == SegmentKind.CONIC)
@@ -186,6 +206,7 @@ class Inspector(QDockWidget):
             actions.set_segment_kind(
                 self.canvas, SegmentKind(self.kind_combo.currentData()), [self.segment()]
             )
+            self.refresh()  # a refused change leaves the combo showing the kind the segment kept
 
     def _param_edited(self, key: str, value: float) -> None:
         segment = self.segment()

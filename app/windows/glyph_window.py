@@ -28,6 +28,7 @@ SEGMENT_SHORTCUTS = {
     SegmentKind.QUADRATIC: "Ctrl+Shift+Q",
     SegmentKind.CONIC: "Ctrl+Shift+O",
     SegmentKind.RATIONAL_CUBIC: "Ctrl+Shift+T",
+    SegmentKind.ASPLINE: "Ctrl+Shift+A",
 }
 
 
@@ -57,6 +58,7 @@ class GlyphWindow(QMainWindow):
         self.canvas.setContextMenuPolicy(Qt.ContextMenuPolicy.CustomContextMenu)
         self.canvas.customContextMenuRequested.connect(self.show_context_menu)
         self.canvas.readoutChanged.connect(self._show_readout)
+        self.canvas.statusMessage.connect(self.statusBar().showMessage)
         self._build_actions()
         self.canvas.set_tool(self.tools["Select"])
         doc.glyphListChanged.connect(self._update_title)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from PyQt6.QtCore import QPoint, QPointF, QSettings, Qt
+from PyQt6.QtCore import QPoint, QPointF, QSettings, Qt, QTimer
 from PyQt6.QtGui import QContextMenuEvent, QImage, QWheelEvent
 from PyQt6.QtWidgets import QApplication
 
@@ -116,6 +116,25 @@ class UI:
             False,
         )
         QApplication.sendEvent(canvas, event)
+
+    @staticmethod
+    def choose_from_popup(path: list[str], seen: list[list[str]]) -> None:
+        """When the context menu pops up, record its entries, then trigger the entry at ``path`` (submenu
+        titles, then the action) and close the menu (the menu's exec() blocks the test until then)."""
+
+        def attempt() -> None:
+            menu = QApplication.activePopupWidget()
+            if menu is None:
+                QTimer.singleShot(10, attempt)
+                return
+            seen.append([a.text() for a in menu.actions()])
+            current = menu
+            for title in path[:-1]:
+                current = next(a.menu() for a in current.actions() if a.text() == title)
+            next(a for a in current.actions() if a.text() == path[-1]).trigger()
+            menu.close()
+
+        QTimer.singleShot(0, attempt)
 
     def undo(self, window, times: int = 1) -> None:
         for _ in range(times):

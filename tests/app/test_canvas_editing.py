@@ -4,8 +4,7 @@ edits, node types and segment kinds, shape-parameter handles; each one undoable 
 from __future__ import annotations
 
 import pytest
-from PyQt6.QtCore import Qt, QTimer
-from PyQt6.QtWidgets import QApplication
+from PyQt6.QtCore import Qt
 
 from core.model import NodeType, SegmentKind
 
@@ -180,39 +179,20 @@ def test_node_type_and_segment_kind_from_shortcuts(qtbot, glyph_window, ui):
     assert glyph.contours[0].nodes[0].type == NodeType.CORNER
 
 
-def choose_from_popup(path: list[str], seen: list[list[str]]) -> None:
-    """When the context menu pops up, record its entries, then trigger the entry at ``path`` (submenu
-    titles, then the action) and close the menu (the menu's exec() blocks the test until then)."""
-
-    def attempt() -> None:
-        menu = QApplication.activePopupWidget()
-        if menu is None:
-            QTimer.singleShot(10, attempt)
-            return
-        seen.append([a.text() for a in menu.actions()])
-        current = menu
-        for title in path[:-1]:
-            current = next(a.menu() for a in current.actions() if a.text() == title)
-        next(a for a in current.actions() if a.text() == path[-1]).trigger()
-        menu.close()
-
-    QTimer.singleShot(0, attempt)
-
-
 def test_context_menu_offers_node_types_segment_kinds_and_insert(qtbot, glyph_window, ui):
     canvas = glyph_window.canvas
     x, y = canvas.scene.curve(0, 2).point(0.5)
     seen: list[list[str]] = []
-    choose_from_popup(["Segment Kind", "Line"], seen)
+    ui.choose_from_popup(["Segment Kind", "Line"], seen)
     ui.right_click(canvas, x, y)
     assert "Insert Node Here" in seen[0] and "Segment Kind" in seen[0]
     assert canvas.glyph.contours[0].segments[2].kind == SegmentKind.LINE
-    choose_from_popup(["Smooth"], seen)
+    ui.choose_from_popup(["Smooth"], seen)
     ui.right_click(canvas, 100, 400)
     assert canvas.selection.nodes == {(0, 3)}
     assert canvas.glyph.contours[0].nodes[3].type == NodeType.SMOOTH
     x, y = canvas.scene.curve(0, 0).point(0.25)
-    choose_from_popup(["Insert Node Here"], seen)
+    ui.choose_from_popup(["Insert Node Here"], seen)
     ui.right_click(canvas, x, y)
     assert len(canvas.glyph.contours[0].nodes) == 5
     assert canvas.glyph.contours[0].nodes[1].pos == pytest.approx((175, 100), abs=1.0 / canvas.scale)
