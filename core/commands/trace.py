@@ -110,8 +110,8 @@ def run(args) -> int:
                     raise GlyphsmithError("no ink found")
                 write_atomic(out_dir / f"{path.stem}.svg", contours_to_svg(contours, size))
             else:
-                from core.capture.glif import glyph_to_glif  # fontTools only when GLIF or UFO is asked for
                 from core.capture.names import glyph_identity
+                from core.io.ufo import glyph_to_glif  # ufoLib2 only when GLIF or UFO is asked for
 
                 name, code = glyph_identity(path.stem)
                 glyph = trace_image(path, options, name=name)

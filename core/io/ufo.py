@@ -30,6 +30,7 @@ import ufoLib2.objects as ufo
 from fontTools.misc.transform import Transform
 from fontTools.ufoLib import fontInfoAttributesVersion3
 from fontTools.ufoLib.errors import UFOLibError
+from fontTools.ufoLib.glifLib import writeGlyphToString
 
 from core.errors import GlyphsmithError, deliver_warnings, one_line
 from core.model import Anchor, Contour, Font, FontInfo, Glyph, Guideline, ImageRef, Node, Segment
@@ -98,6 +99,19 @@ def write_font(font: Font, path: str | os.PathLike) -> None:
         _save_atomically(source, path)
     except (OSError, UFOLibError) as exc:
         raise GlyphsmithError(f"{path}: cannot write: {one_line(exc)}") from exc
+
+
+def glyph_to_glif(glyph: Glyph) -> str:
+    """The .glif text that ``write_font`` writes for this glyph (conic arcs in the lib, cubics in the points).
+
+    Copied into a UFO's glyphs folder, it opens here with its design data intact and elsewhere as cubics.
+    """
+    target = ufo.Glyph(glyph.name)
+    try:
+        _glyph_to_ufo(glyph, target)
+    except (ValueError, TypeError, AttributeError) as exc:
+        raise GlyphsmithError(f"glyph {glyph.name!r}: cannot write: {one_line(exc)}") from exc
+    return writeGlyphToString(glyph.name, target, target.drawPoints)
 
 
 def _save_atomically(source: ufoLib2.Font, path: Path) -> None:
