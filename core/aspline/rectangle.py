@@ -64,7 +64,9 @@ def thm52_lower(alpha: float, beta: float) -> float:
     h_roots = [r.real for r in h.roots() if abs(r.imag) < 1e-9 and r.real < 0]
     g_roots = [r.real for r in g.roots() if abs(r.imag) < 1e-9 and r.real > 0]
     if alpha <= beta:
-        terms = [max(h_roots, default=-np.inf), (beta - alpha - 2 * beta**2) / (3 * beta)]
+        terms = [max(h_roots, default=-np.inf)]
+        if beta > 0:  # beta = 0 here means alpha = beta = 0: a straight piece, refused by the caller
+            terms.append((beta - alpha - 2 * beta**2) / (3 * beta))
         if alpha > 0:
             terms.append((alpha - beta - 2 * alpha * beta) / (3 * alpha))
         return max(terms)
