@@ -163,15 +163,16 @@ def letter_b() -> Outline:
     o.cubic_arc(340, 535, 165, 165, -90, 90)
     o.line((90, 700))
     o.close()
-    o.move((170, 450))
+    # Counters leave an 80-unit bar around the outer waist at y = 370, as thick as the stems.
+    o.move((170, 410))
     o.line((170, 620))
     o.line((340, 620))
-    o.cubic_arc(340, 535, 85, 85, 90, -90)
+    o.cubic_arc(340, 515, 85, 105, 90, -90)
     o.close()
     o.move((170, 80))
-    o.line((170, 290))
-    o.line((360, 290))
-    o.cubic_arc(360, 185, 110, 105, 90, -90)
+    o.line((170, 330))
+    o.line((360, 330))
+    o.cubic_arc(360, 205, 110, 125, 90, -90)
     o.close()
     return o
 
