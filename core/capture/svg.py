@@ -8,7 +8,6 @@ the quarter-circle's usual 0.5523 and within 3e-4 of the radius for arcs up to 9
 from __future__ import annotations
 
 from core.model import Contour, SegmentKind
-from core.model.pens import spline_cubics
 
 
 def conic_as_cubic(p0, apex, p2, w: float) -> tuple[tuple[float, float], tuple[float, float]]:
@@ -32,7 +31,11 @@ def path_data(contours: list[Contour]) -> str:
         n = len(c.nodes)
         first = c.nodes[0]
         cubic_kinds = (SegmentKind.ASPLINE, SegmentKind.RATIONAL_CUBIC)
-        cubics = spline_cubics(c) if any(s.kind in cubic_kinds for s in c.segments) else {}
+        cubics = {}
+        if any(s.kind in cubic_kinds for s in c.segments):
+            from core.model.pens import spline_cubics  # fontTools only for kinds the tracer rarely makes
+
+            cubics = spline_cubics(c)
         d = [f"M{_num(first.x)} {_num(first.y)}"]
         for i, seg in enumerate(c.segments):
             a, b = c.nodes[i], c.nodes[(i + 1) % n]

@@ -1,21 +1,27 @@
 """``glyphsmith trace IMAGE...``: trace bitmaps into outlines, as SVG or GLIF files or into a UFO.
 
-One process traces the whole batch. SVG output stays in the image's pixel frame (the trace benchmark reads
-it); GLIF and UFO output are in font units. A file that fails is reported and the batch goes on; the exit
-status is 1 if any failed. Files are written to a temporary sibling and moved into place.
+One command traces the whole batch: a large batch is shared among a pool of worker processes forked once
+the pipeline is imported (``--jobs``), and the main process writes the results in input order. SVG output
+stays in the image's pixel frame (the trace benchmark reads it); GLIF and UFO output are in font units. A file
+that fails is reported and the batch goes on; the exit status is 1 if any failed, 130 on Ctrl-C. Files are
+written to a temporary sibling and moved into place, so an interrupted batch leaves no half-written file.
 """
 
 from __future__ import annotations
 
+import multiprocessing
 import os
+import signal
 import sys
 import tempfile
+from functools import partial
 from pathlib import Path
 
 from core.capture.options import FITTERS
 from core.errors import GlyphsmithError
 
 HELP = "trace bitmap images (PNG, JPEG, BMP, TIFF, WebP) into glyph outlines"
+MIN_PARALLEL = 8  # images: below this a pool's start-up costs more than it saves
 
 
 def add_arguments(parser) -> None:
@@ -40,6 +46,12 @@ def add_arguments(parser) -> None:
     parser.add_argument("--threshold", choices=("auto", "otsu", "adaptive"), default="auto")
     parser.add_argument("--em-px", type=float, help="pixels per em (default: the ink box sets the size)")
     parser.add_argument("--baseline-px", type=float, help="image row of the baseline (with --em-px)")
+    parser.add_argument(
+        "--jobs",
+        type=int,
+        metavar="N",
+        help=f"worker processes (default: the CPU count for {MIN_PARALLEL} or more images, else 1)",
+    )
 
 
 def write_atomic(path: Path, data: str) -> None:
@@ -92,44 +104,118 @@ def _options(args):
     return CaptureOptions(**kw)
 
 
-def run(args) -> int:
+def job_count(requested: int | None, images: int) -> int:
+    """Worker processes for a batch: as asked (at most one per image), else the CPUs this process may use
+    when the batch is large enough to pay for the pool."""
+    if requested is not None:
+        if requested < 1:
+            raise GlyphsmithError("--jobs must be at least 1")
+        return max(1, min(requested, images))
+    if images < MIN_PARALLEL:
+        return 1
+    cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
+    return max(1, min(cpus, images))
+
+
+def trace_file(image: str, options, fmt: str, for_font: bool):
+    """Trace one file: (glyph, glif text or SVG text, error message); exactly one of the last two is set
+    unless the glyph goes into a font."""
     from core.capture.svg import contours_to_svg
     from core.capture.trace import trace_contours, trace_image
 
+    path = Path(image)
+    try:
+        if fmt == "svg" and not for_font:
+            contours, size = trace_contours(path, options)
+            if not contours:
+                raise GlyphsmithError("no ink found")
+            return None, contours_to_svg(contours, size), None
+        from core.capture.names import glyph_identity
+        from core.io.ufo import glyph_to_glif  # ufoLib2 only when GLIF or UFO is asked for
+
+        name, code = glyph_identity(path.stem)
+        glyph = trace_image(path, options, name=name)
+        if not glyph.contours:
+            raise GlyphsmithError("no ink found")
+        if code is not None:
+            glyph.unicodes = [code]
+        return (glyph, None, None) if for_font else (None, glyph_to_glif(glyph), None)
+    except (GlyphsmithError, ValueError, OSError) as exc:
+        message = str(exc) if str(exc).startswith(path.name) else f"{path.name}: {exc}"
+        return None, None, message
+
+
+def _worker_start() -> None:
+    """Workers leave Ctrl-C to the main process, which stops the pool (no traceback from each worker)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if hasattr(signal, "pthread_sigmask"):
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+
+
+def _results(images: list[str], work, jobs: int):
+    """Results of ``work`` over the images, in input order: in this process, or from a pool of ``jobs``
+    forked workers (fork: they inherit the imported pipeline instead of importing it again)."""
+    if jobs <= 1:
+        yield from map(work, images)
+        return
+    context = multiprocessing.get_context(
+        "fork" if "fork" in multiprocessing.get_all_start_methods() else None
+    )
+    mask = hasattr(signal, "pthread_sigmask")
+    if mask:  # a Ctrl-C while the workers start reaches the main process only, once the pool exists
+        old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        pool = context.Pool(jobs, initializer=_worker_start)
+    finally:
+        if mask:
+            signal.pthread_sigmask(signal.SIG_SETMASK, old)
+    try:
+        yield from pool.imap(work, images)
+    except BaseException:  # Ctrl-C, an unexpected error, or the caller stopping early: no worker outlives it
+        pool.terminate()
+        pool.join()
+        raise
+    pool.close()
+    pool.join()
+
+
+def run(args) -> int:
+    import core.capture.svg
+    import core.capture.trace  # noqa: F401  (imported before the workers fork, so they need not)
+
+    if args.format == "glif" or args.font:
+        import core.capture.names
+        import core.io.ufo  # noqa: F401
+
     options = _options(args)
     out_dir = Path(args.out_dir)
+    work = partial(trace_file, options=options, fmt=args.format, for_font=bool(args.font))
+    results = _results(args.images, work, job_count(args.jobs, len(args.images)))
     traced = []
     failed = 0
     progress = _Progress(len(args.images))
-    for k, image in enumerate(args.images, 1):
-        path = Path(image)
-        try:
-            if args.format == "svg" and not args.font:
-                contours, size = trace_contours(path, options)
-                if not contours:
-                    raise GlyphsmithError("no ink found")
-                write_atomic(out_dir / f"{path.stem}.svg", contours_to_svg(contours, size))
-            else:
-                from core.capture.names import glyph_identity
-                from core.io.ufo import glyph_to_glif  # ufoLib2 only when GLIF or UFO is asked for
-
-                name, code = glyph_identity(path.stem)
-                glyph = trace_image(path, options, name=name)
-                if not glyph.contours:
-                    raise GlyphsmithError("no ink found")
-                if code is not None:
-                    glyph.unicodes = [code]
-                if args.font:
-                    traced.append(glyph)
-                else:
-                    write_atomic(out_dir / f"{path.stem}.glif", glyph_to_glif(glyph))
-        except (GlyphsmithError, ValueError, OSError) as exc:
-            failed += 1
-            if progress.on:
-                sys.stderr.write("\n")
-            message = str(exc) if str(exc).startswith(path.name) else f"{path.name}: {exc}"
-            print(f"glyphsmith trace: {message}", file=sys.stderr)
-        progress.update(k, path.name)
+    try:
+        for k, (image, (glyph, text, error)) in enumerate(zip(args.images, results, strict=True), 1):
+            path = Path(image)
+            if error is None and glyph is None:
+                try:
+                    write_atomic(out_dir / f"{path.stem}.{args.format}", text)
+                except OSError as exc:
+                    error = f"{path.name}: {exc}"
+            if error is not None:
+                failed += 1
+                if progress.on:
+                    sys.stderr.write("\n")
+                print(f"glyphsmith trace: {error}", file=sys.stderr)
+            elif glyph is not None:
+                traced.append(glyph)
+            progress.update(k, path.name)
+    except KeyboardInterrupt:
+        progress.close()
+        print("glyphsmith trace: interrupted", file=sys.stderr)
+        return 130
+    finally:
+        results.close()
     progress.close()
     if args.font and traced:
         from core.capture.ufo_insert import insert_glyphs
