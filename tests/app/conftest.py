@@ -136,11 +136,19 @@ class UI:
 
         QTimer.singleShot(0, attempt)
 
+    def activate(self, window) -> None:
+        """Make ``window`` the active one again. A window manager does this when a popup or dialog closes;
+        the offscreen platform has none, and key events sent to an inactive window skip its shortcuts."""
+        window.activateWindow()
+        self.qtbot.waitUntil(lambda: QApplication.activeWindow() is window, timeout=2000)
+
     def undo(self, window, times: int = 1) -> None:
+        self.activate(window)
         for _ in range(times):
             self.qtbot.keyClick(window.canvas, Qt.Key.Key_Z, CTRL)
 
     def redo(self, window) -> None:
+        self.activate(window)
         self.qtbot.keyClick(window.canvas, Qt.Key.Key_Z, CTRL | SHIFT)
 
 

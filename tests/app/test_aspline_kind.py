@@ -37,7 +37,7 @@ def test_context_menu_makes_an_aspline_keeping_the_end_tangents_and_undo_restore
     assert tuple(drawn.start) == pytest.approx(start) and tuple(drawn.end) == pytest.approx(end)
     piece_of(start, end, seg)  # the stored data read back as a valid piece
     assert glyph_window.doc.undo_stack.count() == 1
-    glyph_window.doc.undo_stack.undo()
+    ui.undo(glyph_window)  # Ctrl+Z after the context menu closed
     assert canvas.glyph.contours[0].segments[1] == before
 
 

@@ -44,5 +44,5 @@ def test_dragging_an_aspline_knob_sets_its_parameter_within_range(glyph_window_f
     uv = piece.cell.to_uv(curve_of(piece).point(np.linspace(0, 1, 200)))
     assert uv.min() > -1e-9 and uv.max() < 1 + 1e-9
     assert window.doc.undo_stack.count() == 1
-    window.doc.undo_stack.undo()
+    ui.undo(window)
     assert canvas.glyph.contours[0].segments[0].params == before
