@@ -5,9 +5,12 @@ length is solved, which keeps G1 with the neighbour, Schneider's variant of the 
 handle point itself is solved, Sarfraz's 2 x 2 system). After each solve every parameter t_i is refined by one
 Newton step on (Q(t) - p) . Q'(t) = 0 and the curve is solved again, for a capped number of rounds.
 
-The normal equations are assembled from a handful of sums (the Gram matrix of the basis functions b1, b2
-times the dot products of the unknowns' directions), and a round's Bernstein basis serves both the solve and
-the Newton step, so a round costs a few small matrix products: the fitter is the pipeline's inner loop.
+The fitter is the pipeline's inner loop (tens of points per fit, a few rounds each), so a round is a handful
+of array operations: the powers t^0..t^6 of the parameters give, by constant matrices, both the normal
+equations (the Gram matrix of the Bernstein basis functions b1, b2 is a combination of the power sums
+sum t_i^k, the right-hand sides of the moments sum t_i^k p_i; the 2 x 2 algebra is plain floats) and, by one
+matrix product, Q, Q' and Q'' at every point for the Newton step. Coordinates are taken relative to the
+start point, which keeps the power form's cancellations small.
 """
 
 from __future__ import annotations
@@ -36,16 +39,39 @@ def bernstein(t: np.ndarray) -> np.ndarray:
     return np.column_stack([s**3, 3 * s * s * t, 3 * s * t * t, t**3])
 
 
-def evaluate(control: np.ndarray, t: np.ndarray) -> np.ndarray:
-    return bernstein(t) @ control
+# The cubic Bernstein basis in powers of t: b_j(t) = sum_k _BERNSTEIN[j, k] t^k.
+_BERNSTEIN = np.array([[1, -3, 3, -1], [0, 3, -6, 3], [0, 0, 3, -3], [0, 0, 0, 1]], float)
+# The Gram entries the solve needs, <b_a, b_b> = sum_{k,l} B[a,k] B[b,l] S_(k+l) for these (a, b), as rows of
+# a map from the power sums S_0..S_6.
+_GRAM_PAIRS = ((1, 0), (1, 1), (1, 2), (1, 3), (2, 0), (2, 2), (2, 3))
+_GRAM = np.array(
+    [
+        [
+            sum(_BERNSTEIN[a, k] * _BERNSTEIN[b, m - k] for k in range(max(0, m - 3), min(3, m) + 1))
+            for m in range(7)
+        ]
+        for a, b in _GRAM_PAIRS
+    ]
+)
+_DERIVATIVE = np.diag([1.0, 2.0, 3.0], 1)  # power coefficients of a polynomial -> those of its derivative
+# Control points -> power coefficients of Q, Q' and Q'': row 3 k + j holds t^k of the j-th derivative, so the
+# (12, 2) product reshapes to the (4, 6) matrix whose product with [1, t, t^2, t^3] rows is (Q, Q', Q'').
+_VALUES = np.stack(
+    [_BERNSTEIN.T, _DERIVATIVE @ _BERNSTEIN.T, _DERIVATIVE @ _DERIVATIVE @ _BERNSTEIN.T], axis=1
+).reshape(12, 4)
 
 
-def _bases(t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Rows of the cubic (4, n), quadratic (3, n) and linear (2, n) Bernstein bases at t: Q, Q'/3, Q''/6."""
-    s = 1.0 - t
-    ss, st, tt = s * s, s * t, t * t
-    cubic = np.array([ss * s, 3.0 * ss * t, 3.0 * st * t, tt * t])
-    return cubic, np.array([ss, 2.0 * st, tt]), np.array([s, t])
+def _powers(t: np.ndarray) -> np.ndarray:
+    """Rows t^0 .. t^6 (7, n)."""
+    out = np.empty((7, len(t)))
+    out[0] = 1.0
+    out[1] = t
+    np.multiply(t, t, out=out[2])
+    np.multiply(out[2], t, out=out[3])
+    np.multiply(out[2], out[2], out=out[4])
+    np.multiply(out[4], t, out=out[5])
+    np.multiply(out[3], out[3], out=out[6])
+    return out
 
 
 def _handle_length(value: float, chord: float) -> float:
@@ -54,15 +80,17 @@ def _handle_length(value: float, chord: float) -> float:
     return value if 0.0 < value < 2.0 * chord else chord / 3.0
 
 
-def _solve(pts: np.ndarray, cubic: np.ndarray, p0, p3, d0, d3) -> np.ndarray:
+def _solve(powers: np.ndarray, ones_pts: np.ndarray, p0, p3, d0, d3) -> np.ndarray:
     """Control polygon minimising sum |Q(t_i) - p_i|^2 with the given end constraints.
 
-    ``pts`` are the points (n, 2), ``cubic`` the basis rows at their parameters; p0, p3 are (x, y) tuples,
-    d0 and d3 the directions of travel at the ends (unit (x, y) tuples) or None for a free handle. Two
-    products over the points give every sum the normal equations need; the 2 x 2 algebra is plain floats.
+    ``powers`` are the rows t^0..t^6 of the points' parameters, ``ones_pts`` the points with a column of
+    ones before them (n, 3); p0, p3 are (x, y) tuples, d0 and d3 the directions of travel at the ends (unit
+    (x, y) tuples) or None for a free handle. One product gives every sum the normal equations need (the
+    power sums and moments); the 2 x 2 algebra is plain floats.
     """
-    (g10, g11, g12, g13), (g20, _, g22, g23) = (cubic[1:3] @ cubic.T).tolist()  # Gram rows of b1, b2
-    (c1x, c1y), (c2x, c2y) = (cubic[1:3] @ pts).tolist()
+    sums = powers @ ones_pts
+    g10, g11, g12, g13, g20, g22, g23 = (_GRAM @ sums[:, 0]).tolist()  # Gram rows of b1, b2
+    (c1x, c1y), (c2x, c2y) = (_BERNSTEIN[1:3] @ sums[:4, 1:]).tolist()
     # a fixed-direction handle starts at its end point: its basis joins the end point's weight
     v1, v2 = (g10 + g11, g20 + g12) if d0 is not None else (g10, g20)
     u1, u2 = (g13 + g12, g23 + g22) if d3 is not None else (g13, g23)
@@ -120,18 +148,17 @@ def _solve_singular(g, rb, p0, p3, d0, d3, chord) -> np.ndarray:
     return np.array([p0, p1, p2, p3])
 
 
-def _newton_and_error(ctrl: np.ndarray, pts_t: np.ndarray, t: np.ndarray, bases):
-    """Distance of every point to the curve at its parameter, and the parameters after one Newton step."""
-    cubic, quad, lin = bases
-    dc = ctrl[1:] - ctrl[:-1]
-    q = ctrl.T @ cubic - pts_t
-    d = (3.0 * dc.T) @ quad
-    e = (6.0 * (dc[1:] - dc[:-1]).T) @ lin
-    num = np.einsum("ij,ij->j", q, d)
-    den = np.einsum("ij,ij->j", d, d) + np.einsum("ij,ij->j", q, e)
+def _newton_and_error(ctrl: np.ndarray, pts_t: np.ndarray, t: np.ndarray, powers: np.ndarray):
+    """Distance of every point to the curve at its parameter, and the parameters after one Newton step.
+
+    ``pts_t`` are the points as rows x and y (2, n)."""
+    (qx, qy, dx, dy, ex, ey) = (_VALUES @ ctrl).reshape(4, 6).T @ powers[:4]  # Q, Q', Q'' at every point
+    qx, qy = qx - pts_t[0], qy - pts_t[1]
+    num = qx * dx + qy * dy
+    den = dx * dx + dy * dy + qx * ex + qy * ey
     step = num / np.where(np.abs(den) > 1e-12, den, np.inf)  # no step where the derivative vanishes
     out = np.minimum(np.maximum(t - step, 0.0), 1.0)
-    return np.hypot(q[0], q[1]), np.maximum.accumulate(out)
+    return np.hypot(qx, qy), np.maximum.accumulate(out)
 
 
 @lru_cache(maxsize=64)
@@ -140,9 +167,14 @@ def _dense_basis(m: int) -> np.ndarray:
     return bernstein(np.linspace(0.0, 1.0, m + 1))
 
 
-def distances_to_curve(control: np.ndarray, points: np.ndarray) -> np.ndarray:
-    """Distance of each point to the curve (to a dense polyline of it)."""
-    m = int(np.clip(len(points) // 2, 24, 64))
+def _polyline_segments(points: int) -> int:
+    return int(np.clip(points // 2, 24, 64))
+
+
+def distances_to_curve(control: np.ndarray, points: np.ndarray, m: int | None = None) -> np.ndarray:
+    """Distance of each point to the curve (to a dense polyline of it, m segments: by default from the
+    number of points)."""
+    m = _polyline_segments(len(points)) if m is None else m
     poly = _dense_basis(m) @ control
     a, ab = poly[:-1], np.diff(poly, axis=0)
     ll = np.maximum((ab * ab).sum(axis=1), 1e-12)
@@ -152,35 +184,61 @@ def distances_to_curve(control: np.ndarray, points: np.ndarray) -> np.ndarray:
     return np.hypot(wx - u * ab[:, 0], wy - u * ab[:, 1]).min(axis=1)
 
 
+def _worst_distance(control: np.ndarray, points: np.ndarray, own: np.ndarray) -> tuple[float, int]:
+    """The largest of min(polyline distance, max(own)) over the points, and its first index.
+
+    ``own`` are the distances to the curve at each point's own parameter. A point's polyline distance is at
+    most its own distance plus the polyline's sag (an m-segment chord polygon of a cubic strays at most
+    |Q''| / (8 m^2) <= 6 max |second difference| / (8 m^2) from it), so points are measured in order of
+    falling bound until the worst value found beats the bound of every point not yet measured: the answer of
+    measuring them all, ties included, for a fraction of the work.
+    """
+    m = _polyline_segments(len(points))
+    cap = float(own.max())
+    second = control[:-2] - 2.0 * control[1:-1] + control[2:]
+    sag = 0.75 * float(np.hypot(second[:, 0], second[:, 1]).max()) / (m * m) + 1e-9
+    bound = np.minimum(own + sag, cap)
+    order = np.argsort(-bound, kind="stable")
+    n = len(order)
+    k = min(n, 8)
+    while True:
+        idx = order[:k]
+        v = np.minimum(distances_to_curve(control, points[idx], m), cap)
+        top = float(v.max())
+        if k == n or top > bound[order[k]]:
+            return top, int(idx[v == top].min())
+        k = min(n, 2 * k)
+
+
 def fit_cubic(points, p0, p3, d0=None, d3=None, rounds: int = 4, tolerance: float = 0.0) -> CubicFit:
     """Fit one cubic from p0 to p3 to the points (p0 and p3 need not be among them)."""
-    pts = np.asarray(points, float)
-    p0 = (float(p0[0]), float(p0[1]))
-    p3 = (float(p3[0]), float(p3[1]))
+    origin = np.array([float(p0[0]), float(p0[1])])
+    pts = np.asarray(points, float) - origin
+    p3 = (float(p3[0]) - origin[0], float(p3[1]) - origin[1])
+    p0 = (0.0, 0.0)
     d0 = None if d0 is None else (float(d0[0]), float(d0[1]))
     d3 = None if d3 is None else (float(d3[0]), float(d3[1]))
     if len(pts) == 0:
-        ctrl = _solve(np.zeros((0, 2)), np.zeros((4, 0)), p0, p3, d0, d3)
-        return CubicFit(ctrl, 0.0, 0, np.zeros(0))
+        ctrl = _solve(np.zeros((7, 0)), np.zeros((0, 3)), p0, p3, d0, d3)
+        return CubicFit(ctrl + origin, 0.0, 0, np.zeros(0))
     pts_t = np.ascontiguousarray(pts.T)
+    ones_pts = np.column_stack([np.ones(len(pts)), pts])
     t = chord_parameters(np.vstack([p0, pts, p3]))[1:-1]
-    best = None
+    best, best_err = None, None
     for _ in range(rounds + 1):
-        bases = _bases(t)
-        ctrl = _solve(pts, bases[0], p0, p3, d0, d3)
+        powers = _powers(t)
+        ctrl = _solve(powers, ones_pts, p0, p3, d0, d3)
         # the distance at the point's own parameter bounds the true distance from above: cheap and enough
         # to accept; the true distance is measured once, for the best fit, when that bound is too high
-        err, t_next = _newton_and_error(ctrl, pts_t, t, bases)
+        err, t_next = _newton_and_error(ctrl, pts_t, t, powers)
         worst = int(np.argmax(err))
         if best is None or err[worst] < best.error:
-            best = CubicFit(ctrl, float(err[worst]), worst, t)
-        if best.error <= tolerance:
-            return best
-        if tolerance > 0 and best.error > 4.0 * tolerance:
-            return best  # hopeless: the caller splits; refining the parameters would not rescue it
+            best, best_err = CubicFit(ctrl, float(err[worst]), worst, t), err
+        if best.error <= tolerance or (tolerance > 0 and best.error > 4.0 * tolerance):
+            break  # good enough; or hopeless: the caller splits, refining the parameters would not rescue it
         t = t_next
-    if tolerance > 0 and best.error > 2.5 * tolerance:
-        return best
-    err = np.minimum(distances_to_curve(best.control, pts), best.error)
-    worst = int(np.argmax(err))
-    return CubicFit(best.control, float(err[worst]), worst, best.t)
+    else:
+        if not (tolerance > 0 and best.error > 2.5 * tolerance):
+            error, worst = _worst_distance(best.control, pts, best_err)
+            best = CubicFit(best.control, error, worst, best.t)
+    return CubicFit(best.control + origin, best.error, best.worst, best.t)
