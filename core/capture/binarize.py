@@ -53,17 +53,31 @@ def _block_size(shape: tuple[int, ...], requested: int) -> int:
     return b | 1
 
 
+def _median(values: np.ndarray) -> float:
+    """The median; of a constant array (each side of a binary image) without sorting anything."""
+    first = values.flat[0]
+    return float(first) if values.min() == values.max() else float(np.median(values))
+
+
+def _split(values: np.ndarray) -> tuple[float, float, np.ndarray]:
+    """Otsu's threshold, the midpoint between the median paper and median ink levels it separates, and the
+    paper values (below the threshold)."""
+    t = otsu_level(values)
+    below = values < t
+    lo, hi = values[below], values[~below]
+    if lo.size and hi.size:
+        return t, 0.5 * (_median(lo) + _median(hi)), lo
+    return t, t, lo
+
+
 def midpoint_level(values: np.ndarray) -> tuple[float, float]:
     """Otsu's threshold and the midpoint between the median paper and median ink levels it separates.
 
     The midpoint is the 50% coverage level of an anti-aliased edge and lies half-way between a binary
     image's two values, so the traced boundary sits where the edge is, not against one side's pixel centres.
     """
-    t = otsu_level(values)
-    lo, hi = values[values < t], values[values >= t]
-    if lo.size and hi.size:
-        return t, 0.5 * (float(np.median(lo)) + float(np.median(hi)))
-    return t, t
+    t, mid, _ = _split(values)
+    return t, mid
 
 
 def level_field(dark: np.ndarray, options: CaptureOptions) -> tuple[np.ndarray, str]:
@@ -71,12 +85,12 @@ def level_field(dark: np.ndarray, options: CaptureOptions) -> tuple[np.ndarray, 
     method = options.threshold
     if method not in ("auto", "otsu", "adaptive"):
         raise ValueError(f"unknown threshold method {method!r}; choose auto, otsu or adaptive")
-    t, mid = midpoint_level(dark)
+    t, mid, paper_values = _split(dark)
     if method == "otsu":
         return (dark - t).astype(np.float32), "otsu"
-    paper_values = dark[dark < t]
     uneven = (
         paper_values.size > 0
+        and paper_values.min() != paper_values.max()  # even paper (a binary image) has no spread to measure
         and float(np.percentile(paper_values, 75) - np.percentile(paper_values, 5)) > UNEVEN_LIGHT
     )
     if (method == "adaptive" or uneven) and min(dark.shape) >= 16:
@@ -98,6 +112,7 @@ def despeckle(field: np.ndarray, ink: np.ndarray, min_area: int) -> tuple[np.nda
     if min_area <= 1:
         return field, ink
     out = ink.copy()
+    changed = False
     for value, connectivity in ((True, 8), (False, 4)):
         mask = (out == value).astype(np.uint8)
         n, labels, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=connectivity)
@@ -110,7 +125,8 @@ def despeckle(field: np.ndarray, ink: np.ndarray, min_area: int) -> tuple[np.nda
                 small = small[inner]
             if small.size:
                 out[np.isin(labels, small)] = not value
-    if np.array_equal(out, ink):
+                changed = True
+    if not changed:
         return field, ink
     f = field.copy()
     f[out & (f <= 0)] = 0.5

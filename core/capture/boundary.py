@@ -68,19 +68,21 @@ def trace_boundaries(field: np.ndarray, min_points: int = 3, area: bool = False)
     """
     f = np.pad(np.asarray(field, np.float32), 1, constant_values=-1.0)
     h, w = f.shape
-    inside = f > 0
-    tl, tr, bl, br = inside[:-1, :-1], inside[:-1, 1:], inside[1:, :-1], inside[1:, 1:]
-    case = tl * 1 + tr * 2 + br * 4 + bl * 8
-    saddle_centre = (f[:-1, :-1] + f[:-1, 1:] + f[1:, :-1] + f[1:, 1:]) >= 0
+    ink = (f > 0).view(np.uint8)
+    case = ink[:-1, :-1] + (ink[:-1, 1:] << 1) + (ink[1:, 1:] << 2) + (ink[1:, :-1] << 3)
+    cells = np.flatnonzero((case != 0) & (case != 15))  # the cells the boundary crosses, row-major
+    kinds = case.ravel()[cells]
     n_h = h * w  # horizontal crossings (r, c)-(r, c+1) get id r*w + c; vertical ones n_h + r*w + c
     src: list[np.ndarray] = []
     dst: list[np.ndarray] = []
     for value, pairs in _CASES.items():
-        rr, cc = np.nonzero(case == value)
-        if rr.size == 0:
+        at = cells[kinds == value]
+        if at.size == 0:
             continue
+        rr, cc = np.divmod(at, w - 1)
         if value in (5, 10):
-            joined = saddle_centre[rr, cc]
+            corners = f[rr, cc] + f[rr, cc + 1] + f[rr + 1, cc] + f[rr + 1, cc + 1]
+            joined = corners >= 0
             for keep, use in ((joined, pairs), (~joined, _SPLIT_SADDLES[value])):
                 for a, b in use:
                     src.append(_edge_id(a, rr[keep], cc[keep], w, n_h))
@@ -94,18 +96,19 @@ def trace_boundaries(field: np.ndarray, min_points: int = 3, area: bool = False)
     s = np.concatenate(src)
     d = np.concatenate(dst)
     pos = _crossing_positions(f, s, w, n_h, area)
-    succ = dict(zip(s.tolist(), d.tolist(), strict=True))
-    index = dict(zip(s.tolist(), range(len(s)), strict=True))
+    # successor of each crossing, as a position in s: the crossing whose edge starts where this one ends
+    by_id = np.argsort(s, kind="stable")
+    succ = by_id[np.searchsorted(s, d, sorter=by_id)].tolist()
     loops: list[Boundary] = []
-    seen: set[int] = set()
-    for start in s.tolist():
-        if start in seen:
+    seen = bytearray(len(s))
+    for start in range(len(s)):
+        if seen[start]:
             continue
         chain = []
         e = start
-        while e not in seen:
-            seen.add(e)
-            chain.append(index[e])
+        while not seen[e]:
+            seen[e] = 1
+            chain.append(e)
             e = succ[e]
         if len(chain) < min_points:
             continue
