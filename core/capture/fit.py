@@ -16,6 +16,7 @@ import numpy as np
 
 from core.capture.arclength import cumulative_length, points_at
 from core.capture.bezier_fit import fit_cubic
+from core.capture.boundary import polygon_area
 from core.capture.conic_fit import circle_nodes, fit_circle, fit_conic_weight
 from core.capture.smooth import smooth_boundary
 
@@ -65,16 +66,27 @@ def _intersect(c1, d1, c2, d2) -> np.ndarray | None:
     return c1 + t * d1
 
 
-def refine_corner(raw: np.ndarray, s: np.ndarray, total: float, i: int, settings: FitSettings) -> np.ndarray:
-    """Where the straight arms either side of corner i meet (within reach of the detected point)."""
+def refine_corner(
+    raw: np.ndarray,
+    s: np.ndarray,
+    total: float,
+    i: int,
+    settings: FitSettings,
+    gaps: tuple[float, float] = (np.inf, np.inf),
+) -> np.ndarray:
+    """Where the straight arms either side of corner i meet (within reach of the detected point).
+
+    ``gaps`` are the arc lengths to the neighbouring corners behind and ahead: an arm stops short of the
+    next corner's own cut-off tip, or its line would lean towards the next side.
+    """
     p = raw[i]
     d = s - s[i]
     ahead = np.mod(d, total)
     behind = np.mod(-d, total)
     near = 0.8 if settings.tolerance >= 0.3 else 0.4
     far = max(2.0 * settings.scale, near + 2.0)
-    a = raw[(ahead > near) & (ahead < far)]
-    b = raw[(behind > near) & (behind < far)]
+    a = raw[(ahead > near) & (ahead < min(far, gaps[1] - near))]
+    b = raw[(behind > near) & (behind < min(far, gaps[0] - near))]
     la, lb = _tls_line(a), _tls_line(b)
     if la is None or lb is None:
         return p
@@ -189,7 +201,16 @@ def fit_span(
     unknowns = (1 if d0 is not None else 2) + (1 if d3 is not None else 2)
     if len(pts) < unknowns + 1:  # too few points to solve: handles a third of the chord along the tangents
         if chord is None or (d0 is None and d3 is None):
-            return [Piece("line", p0, [], {}, smooth_start)]
+            if chord is None or len(pts) == 0:
+                return [Piece("line", p0, [], {}, smooth_start)]
+            # a few points off the chord (a serif's end, a notch a pixel or two across): a polygon vertex
+            # at the farthest one, as the pixels show it, rather than a line that cuts the feature off
+            w = pts - p0
+            m = int(np.argmax(np.abs(w[:, 0] * chord[1] - w[:, 1] * chord[0])))
+            q = pts[m]
+            return fit_span(pts[:m], p0, q, None, None, settings, smooth_start, depth + 1) + fit_span(
+                pts[m + 1 :], q, p3, None, None, settings, False, depth + 1
+            )
         third = float(np.hypot(*(p3 - p0))) / 3.0
         h1 = p0 + third * (d0 if d0 is not None else chord)
         h2 = p3 - third * (d3 if d3 is not None else chord)
@@ -276,7 +297,10 @@ def _fit_boundary(
     if len(corners) == 0 and settings.conics:
         circle = fit_circle(raw)
         if circle is not None and circle[2] <= 1.5 * settings.tolerance:
-            arcs = [Piece("conic", p, [a], {"weight": SQRT_HALF}, True) for p, a in circle_nodes(*circle[:2])]
+            ring = circle_nodes(*circle[:2])
+            if polygon_area(raw) > 0:  # a hole: the arcs run clockwise on screen, as its points do
+                ring = [(ring[-k % 4][0], ring[(-k - 1) % 4][1]) for k in range(4)]
+            arcs = [Piece("conic", p, [a], {"weight": SQRT_HALF}, True) for p, a in ring]
             return arcs, [0] * 4
     sm = smooth_boundary(raw, corners, settings.smooth_passes)
     s, total = cumulative_length(sm)
@@ -284,7 +308,13 @@ def _fit_boundary(
     # nodes: (index, position, tangent or None)
     nodes: list[tuple[int, np.ndarray, np.ndarray | None]] = []
     if len(corners):
-        cpos = [refine_corner(raw, s_raw, total_raw, int(i), settings) for i in corners]
+        at = s_raw[corners]
+        gap = np.mod(np.diff(np.concatenate([at, at[:1]])), total_raw)  # arc from corner k to corner k+1
+        gap[gap == 0] = total_raw
+        cpos = [
+            refine_corner(raw, s_raw, total_raw, int(i), settings, (gap[k - 1], gap[k]))
+            for k, i in enumerate(corners)
+        ]
         for k, i in enumerate(corners):
             nodes.append((int(i), cpos[k], None))
             j = int(corners[(k + 1) % len(corners)])

@@ -1,0 +1,52 @@
+"""Small features at small sizes: serifs, the notch where a bowl meets a stem, round counters."""
+
+import cv2
+import numpy as np
+
+from core.capture.boundary import polygon_area
+from core.capture.trace import trace_contours
+from core.splines import build_contour
+
+
+def _sampled(poly, size=(40, 48)) -> np.ndarray:
+    """A polygon rasterised by pixel-centre sampling (ink black on white)."""
+    w, h = size
+    poly = np.asarray(poly, np.float32)
+    ink = [[cv2.pointPolygonTest(poly, (x + 0.5, y + 0.5), False) >= 0 for x in range(w)] for y in range(h)]
+    return np.where(np.array(ink), 0, 255).astype(np.uint8)
+
+
+def _distance_to_trace(point, contours) -> float:
+    pts = np.vstack([c.flatten(0.01) for k in contours for c in build_contour(k)])
+    return float(np.min(np.hypot(*(pts - point).T)))
+
+
+def test_corners_of_a_serif_flag_two_pixels_tall_are_kept():
+    worst = []
+    for dx in (0.0, 0.3, 0.6):
+        for dy in (0.0, 0.25, 0.5):
+            for slant in (0.0, 0.2):
+                top, bottom, x0 = 8.6 + dy, 40.3 + dy, 14.2 + dx
+                run = slant * (bottom - top)
+                poly = [
+                    (x0 + 4.1, top),
+                    (x0 + 4.1 - run, bottom),
+                    (x0 - run, bottom),
+                    (x0 - 2.4 * slant, top + 2.4),
+                    (x0 - 4.6 - 2.4 * slant, top + 2.4),
+                    (x0 - 4.1, top),
+                ]
+                contours, _ = trace_contours(_sampled(poly))
+                worst.append(max(_distance_to_trace(p, contours) for p in poly))
+    # binary pixels place an edge within half a pixel; the flag's corners must not be cut off or rounded away
+    assert np.mean(worst) < 0.9
+    assert max(worst) < 1.5
+
+
+def test_a_round_counter_runs_against_its_outer_contour():
+    ys, xs = np.mgrid[0:120, 0:120] + 0.5
+    r = np.hypot(xs - 60.3, ys - 59.6)
+    img = np.where((r <= 40) & (r >= 18), 0, 255).astype(np.uint8)
+    outer, hole = trace_contours(img)[0]
+    signs = [np.sign(polygon_area(np.array([n.pos for n in c.nodes]))) for c in (outer, hole)]
+    assert signs[0] == -signs[1]  # nonzero filling leaves the counter empty
