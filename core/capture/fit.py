@@ -65,23 +65,50 @@ def _intersect(c1, d1, c2, d2) -> np.ndarray | None:
     return c1 + t * d1
 
 
-def refine_corner(raw: np.ndarray, s: np.ndarray, total: float, i: int, settings: FitSettings) -> np.ndarray:
-    """Where the straight arms either side of corner i meet (within reach of the detected point)."""
+def refine_corner(
+    raw: np.ndarray,
+    s: np.ndarray,
+    total: float,
+    i: int,
+    settings: FitSettings,
+    room: tuple[float, float] = (np.inf, np.inf),
+) -> np.ndarray:
+    """Where the straight arms either side of corner i meet (within reach of the detected point).
+
+    ``room`` is the arc length to the previous and the next corner: an arm stops short of its neighbour, so
+    the two corners of a serif or a bar end each get their own edge, not the turn beyond it.
+    """
     p = raw[i]
     d = s - s[i]
     ahead = np.mod(d, total)
     behind = np.mod(-d, total)
     near = 0.8 if settings.tolerance >= 0.3 else 0.4
     far = max(2.0 * settings.scale, near + 2.0)
-    a = raw[(ahead > near) & (ahead < far)]
-    b = raw[(behind > near) & (behind < far)]
-    la, lb = _tls_line(a), _tls_line(b)
+
+    def arm(dist: np.ndarray, limit: float) -> np.ndarray:
+        # skip the points the pixel grid cut off at both ends; a short edge keeps more of them
+        for skip in (near, 0.5 * near):
+            pts = raw[(dist > skip) & (dist < min(far, limit - skip))]
+            if len(pts) >= 3:
+                break
+        return pts
+
+    la, lb = _tls_line(arm(ahead, room[1])), _tls_line(arm(behind, room[0]))
     if la is None or lb is None:
         return p
     q = _intersect(la[0], la[1], lb[0], lb[1])
     if q is None or np.hypot(*(q - p)) > max(1.5, 0.6 * settings.scale):
         return p
     return q
+
+
+def corner_room(s: np.ndarray, total: float, corners: np.ndarray) -> list[tuple[float, float]]:
+    """Arc length from each corner (indices ascending) back to the previous one and on to the next."""
+    if len(corners) < 2:
+        return [(np.inf, np.inf)] * len(corners)
+    at = s[np.asarray(corners, int)]
+    gap = np.mod(np.roll(at, -1) - at, total)  # corner k to corner k+1
+    return [(float(gap[k - 1]), float(gap[k])) for k in range(len(at))]
 
 
 def _tangent_at(pts: np.ndarray, s: np.ndarray, total: float, i: int, h: float) -> np.ndarray:
@@ -284,7 +311,11 @@ def _fit_boundary(
     # nodes: (index, position, tangent or None)
     nodes: list[tuple[int, np.ndarray, np.ndarray | None]] = []
     if len(corners):
-        cpos = [refine_corner(raw, s_raw, total_raw, int(i), settings) for i in corners]
+        room = corner_room(s_raw, total_raw, corners)
+        cpos = [
+            refine_corner(raw, s_raw, total_raw, int(i), settings, r)
+            for i, r in zip(corners, room, strict=True)
+        ]
         for k, i in enumerate(corners):
             nodes.append((int(i), cpos[k], None))
             j = int(corners[(k + 1) % len(corners)])
