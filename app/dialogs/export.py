@@ -26,6 +26,7 @@ from PyQt6.QtWidgets import (
 
 from app.document import FontDocument
 from core.errors import GlyphsmithError
+from core.io import features_folder
 from core.io.export import FORMATS, build_font
 from core.io.export.check import ERROR, check_font
 
@@ -91,7 +92,13 @@ class ExportDialog(QDialog):
         lines = [f"Check: {errors} errors, {len(problems) - errors} warnings"]
         lines += [f"  {p}" for p in problems]
         try:
-            report = build_font(self.doc.font, path, fmt, keep_overlaps=not self.remove_overlaps.isChecked())
+            report = build_font(
+                self.doc.font,
+                path,
+                fmt,
+                keep_overlaps=not self.remove_overlaps.isChecked(),
+                include_dir=features_folder(self.doc.path),
+            )
         except (GlyphsmithError, OSError, ValueError) as exc:
             lines.append(f"Export failed: {exc}")
             self.results.setPlainText("\n".join(lines))

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from core.io import open_font
+from core.io import features_folder, open_font
 from core.io.export import DEFAULT_MAX_ERROR, build_font, format_for
 
 HELP = "build an OTF (CFF), TTF or WOFF2 font from a UFO, OTF or TTF"
@@ -33,7 +33,14 @@ def run(args: argparse.Namespace) -> int:
     font = open_font(args.font, warnings)
     for warning in warnings:
         print(f"warning: {warning}", file=sys.stderr)
-    report = build_font(font, args.output, fmt, keep_overlaps=args.keep_overlaps, max_error=args.max_error)
+    report = build_font(
+        font,
+        args.output,
+        fmt,
+        keep_overlaps=args.keep_overlaps,
+        max_error=args.max_error,
+        include_dir=features_folder(args.font),
+    )
     for warning in report.warnings:
         print(f"warning: {warning}", file=sys.stderr)
     print(

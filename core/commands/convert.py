@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from core.io import check_writable, open_font, save_font
+from core.io import check_writable, features_folder, open_font, save_font
 
 HELP = "convert a font: .ufo, .otf, .ttf, .woff or .woff2 in; .ufo, .otf, .ttf or .woff2 out"
 
@@ -23,7 +23,7 @@ def run(args: argparse.Namespace) -> int:
     for message in warnings:
         print(f"warning: {message}", file=sys.stderr)
     built: list[str] = []
-    save_font(font, args.output, built)
+    save_font(font, args.output, built, include_dir=features_folder(args.input))
     for message in built:
         print(f"warning: {message}", file=sys.stderr)
     print(f"{args.output}: {len(font.glyphs)} glyphs")

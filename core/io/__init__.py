@@ -49,17 +49,30 @@ def check_writable(path: str | os.PathLike) -> None:
         )
 
 
-def save_font(font: Font, path: str | os.PathLike, warnings: list[str] | None = None) -> None:
+def features_folder(source: str | os.PathLike | None) -> Path | None:
+    """Where relative ``include()`` paths in a font's features resolve: the folder that holds its UFO (the
+    UFO specification's rule). Fonts read from binaries bring no feature source, so they have none."""
+    if source is None or Path(source).suffix.lower() != ".ufo":
+        return None
+    return Path(source).resolve().parent
+
+
+def save_font(
+    font: Font,
+    path: str | os.PathLike,
+    warnings: list[str] | None = None,
+    include_dir: str | os.PathLike | None = None,
+) -> None:
     """Write the font in the format named by the extension; the one place where output formats are chosen.
 
-    Binary fonts are built by ``core.io.export.build_font`` with its defaults; what the build had to
-    change or drop is appended to ``warnings``.
+    Binary fonts are built by ``core.io.export.build_font`` with its defaults (features' relative includes
+    resolving in ``include_dir``); what the build had to change or drop is appended to ``warnings``.
     """
     check_writable(path)
     if Path(path).suffix.lower() in BUILDABLE:
         from core.io.export import build_font
 
-        report = build_font(font, path)
+        report = build_font(font, path, include_dir=include_dir)
         if warnings is not None:
             warnings.extend(report.warnings)
         return

@@ -224,6 +224,7 @@ def build_font(
     format: str | None = None,
     keep_overlaps: bool = False,
     max_error: float | None = None,
+    include_dir: str | os.PathLike | None = None,
 ) -> BuildReport:
     """Write ``font`` as an OTF, TTF or WOFF2 at ``path`` (format from the extension unless given).
 
@@ -233,7 +234,9 @@ def build_font(
     fmt = (format or format_for(path)).lower()
     if not Path(path).parent.is_dir():
         raise GlyphsmithError(f"{path}: the folder does not exist")
-    tt_font, report = compile_font(font, fmt, keep_overlaps=keep_overlaps, max_error=max_error)
+    tt_font, report = compile_font(
+        font, fmt, keep_overlaps=keep_overlaps, max_error=max_error, include_dir=include_dir
+    )
     with atomic_path(path) as tmp:
         tt_font.save(tmp)
     report.path = Path(path)
@@ -241,15 +244,21 @@ def build_font(
 
 
 def compile_font(
-    font: Font, format: str = "otf", keep_overlaps: bool = False, max_error: float | None = None
+    font: Font,
+    format: str = "otf",
+    keep_overlaps: bool = False,
+    max_error: float | None = None,
+    include_dir: str | os.PathLike | None = None,
 ) -> tuple[TTFont, BuildReport]:
     """The font as a fontTools TTFont in memory (``format`` otf, ttf or woff2) and its build report.
 
     ``max_error`` bounds the cubic-to-quadratic conversion of TrueType outlines (fontTools cu2qu) in font
     units; default ``DEFAULT_MAX_ERROR`` per 1000 em, scaled to the font's units per em. Conics and rational
     cubics reach the pens as cubics within ``CUBIC_MAX_ERROR`` (core.model.pens). Rounding to integer
-    coordinates adds at most sqrt(2)/2; the report's ``error_bound`` is the sum. Problems in the data
-    (degenerate contours, duplicate code points, missing info) become warnings naming the glyph.
+    coordinates adds at most sqrt(2)/2; the report's ``error_bound`` is the sum. ``include_dir`` is where
+    relative ``include()`` paths of the features resolve (``core.io.features_folder`` of the source).
+    Problems in the data (degenerate contours, duplicate code points, missing info) become warnings naming
+    the glyph.
     """
     fmt = format.lower()
     if fmt not in FORMATS:
@@ -293,7 +302,7 @@ def compile_font(
     fb.setupOS2(**tables.os2_values(font.info, family, m, y_min, y_max))
     fb.setupPost(keepGlyphNames=truetype, **tables.post_values(font.info, m))
     fb.updateHead(fontRevision=tables.font_revision(font.info), macStyle=tables.mac_style(font.info, family))
-    compile_features(fb.font, font.features, font.kerning, font.groups, warn)
+    compile_features(fb.font, font.features, font.kerning, font.groups, warn, include_dir)
     if fmt == "woff2":
         fb.font.flavor = "woff2"
     approximation = CUBIC_MAX_ERROR + (max_error if truetype else 0.0)

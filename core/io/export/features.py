@@ -7,6 +7,7 @@ glyph-group exceptions (``enum pos``) come before group-group pairs, so exceptio
 
 from __future__ import annotations
 
+import os
 import re
 from collections.abc import Callable, Collection, Mapping
 
@@ -73,8 +74,13 @@ def compile_features(
     kerning: Mapping[tuple[str, str], float],
     groups: Mapping[str, list[str]],
     warn: Callable[[str], None],
+    include_dir: str | os.PathLike | None = None,
 ) -> None:
-    """Add GSUB/GPOS/GDEF compiled from the features text and the kerning to ``tt_font`` (feaLib)."""
+    """Add GSUB/GPOS/GDEF compiled from the features text and the kerning to ``tt_font`` (feaLib).
+
+    Relative ``include()`` paths resolve against ``include_dir``: for a UFO, the folder that holds it (the
+    UFO specification's rule, which ufo2ft follows too), so a build does not depend on the working directory.
+    """
     text = features or ""
     if kerning:
         if _KERN_FEATURE.search(text):
@@ -84,6 +90,7 @@ def compile_features(
     if not text.strip():
         return
     try:
-        addOpenTypeFeaturesFromString(tt_font, text)
+        name = os.path.join(include_dir, "features.fea") if include_dir is not None else None
+        addOpenTypeFeaturesFromString(tt_font, text, filename=name)
     except FeatureLibError as exc:
         raise GlyphsmithError(f"features: {exc}") from exc
