@@ -72,12 +72,12 @@ def refine_corner(
     total: float,
     i: int,
     settings: FitSettings,
-    gaps: tuple[float, float] = (np.inf, np.inf),
+    room: tuple[float, float] = (np.inf, np.inf),
 ) -> np.ndarray:
     """Where the straight arms either side of corner i meet (within reach of the detected point).
 
-    ``gaps`` are the arc lengths to the neighbouring corners behind and ahead: an arm stops short of the
-    next corner's own cut-off tip, or its line would lean towards the next side.
+    ``room`` is the arc length to the previous and the next corner: an arm stops short of its neighbour, so
+    the two corners of a serif or a bar end each get their own edge, not the turn beyond it.
     """
     p = raw[i]
     d = s - s[i]
@@ -85,15 +85,31 @@ def refine_corner(
     behind = np.mod(-d, total)
     near = 0.8 if settings.tolerance >= 0.3 else 0.4
     far = max(2.0 * settings.scale, near + 2.0)
-    a = raw[(ahead > near) & (ahead < min(far, gaps[1] - near))]
-    b = raw[(behind > near) & (behind < min(far, gaps[0] - near))]
-    la, lb = _tls_line(a), _tls_line(b)
+
+    def arm(dist: np.ndarray, limit: float) -> np.ndarray:
+        # skip the points the pixel grid cut off at both ends; a short edge keeps more of them
+        for skip in (near, 0.5 * near):
+            pts = raw[(dist > skip) & (dist < min(far, limit - skip))]
+            if len(pts) >= 3:
+                break
+        return pts
+
+    la, lb = _tls_line(arm(ahead, room[1])), _tls_line(arm(behind, room[0]))
     if la is None or lb is None:
         return p
     q = _intersect(la[0], la[1], lb[0], lb[1])
     if q is None or np.hypot(*(q - p)) > max(1.5, 0.6 * settings.scale):
         return p
     return q
+
+
+def corner_room(s: np.ndarray, total: float, corners: np.ndarray) -> list[tuple[float, float]]:
+    """Arc length from each corner (indices ascending) back to the previous one and on to the next."""
+    if len(corners) < 2:
+        return [(np.inf, np.inf)] * len(corners)
+    at = s[np.asarray(corners, int)]
+    gap = np.mod(np.roll(at, -1) - at, total)  # corner k to corner k+1
+    return [(float(gap[k - 1]), float(gap[k])) for k in range(len(at))]
 
 
 def _tangent_at(pts: np.ndarray, s: np.ndarray, total: float, i: int, h: float) -> np.ndarray:
@@ -308,12 +324,10 @@ def _fit_boundary(
     # nodes: (index, position, tangent or None)
     nodes: list[tuple[int, np.ndarray, np.ndarray | None]] = []
     if len(corners):
-        at = s_raw[corners]
-        gap = np.mod(np.diff(np.concatenate([at, at[:1]])), total_raw)  # arc from corner k to corner k+1
-        gap[gap == 0] = total_raw
+        room = corner_room(s_raw, total_raw, corners)
         cpos = [
-            refine_corner(raw, s_raw, total_raw, int(i), settings, (gap[k - 1], gap[k]))
-            for k, i in enumerate(corners)
+            refine_corner(raw, s_raw, total_raw, int(i), settings, r)
+            for i, r in zip(corners, room, strict=True)
         ]
         for k, i in enumerate(corners):
             nodes.append((int(i), cpos[k], None))
