@@ -26,6 +26,14 @@ SUBCOMMANDS: dict[str, str] = {
 
 
 def main(argv: list[str]) -> int:
+    try:
+        return _dispatch(argv)
+    except KeyboardInterrupt:  # Ctrl-C: one line and the shell's status for SIGINT, no traceback
+        print(f"glyphsmith {argv[0] if argv else ''}: interrupted".replace(" :", ":"), file=sys.stderr)
+        return 130
+
+
+def _dispatch(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(prog="glyphsmith")
     sub = parser.add_subparsers(dest="command", required=True)
     name = argv[0] if argv else ""

@@ -1,7 +1,7 @@
 """``glyphsmith trace IMAGE...``: trace bitmaps into outlines, as SVG or GLIF files or into a UFO.
 
-One command traces the whole batch: a large batch is shared among a pool of worker processes forked once
-the pipeline is imported (``--jobs``), and the main process writes the results in input order. SVG output
+One command traces the whole batch: a large batch is shared among worker processes forked once the pipeline
+is imported (``--jobs``, core.parallel), and the main process writes the results in input order. SVG output
 stays in the image's pixel frame (the trace benchmark reads it); GLIF and UFO output are in font units. A file
 that fails is reported and the batch goes on; the exit status is 1 if any failed, 130 on Ctrl-C. Files are
 written to a temporary sibling and moved into place, so an interrupted batch leaves no half-written file.
@@ -9,9 +9,7 @@ written to a temporary sibling and moved into place, so an interrupted batch lea
 
 from __future__ import annotations
 
-import multiprocessing
 import os
-import signal
 import sys
 import tempfile
 from functools import partial
@@ -19,6 +17,7 @@ from pathlib import Path
 
 from core.capture.options import FITTERS
 from core.errors import GlyphsmithError
+from core.parallel import interrupts_deferred, ordered_map
 
 HELP = "trace bitmap images (PNG, JPEG, BMP, TIFF, WebP) into glyph outlines"
 MIN_PARALLEL = 8  # images: below this a pool's start-up costs more than it saves
@@ -145,52 +144,24 @@ def trace_file(image: str, options, fmt: str, for_font: bool):
         return None, None, message
 
 
-def _worker_start() -> None:
-    """Workers leave Ctrl-C to the main process, which stops the pool (no traceback from each worker)."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    if hasattr(signal, "pthread_sigmask"):
-        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
-
-
-def _results(images: list[str], work, jobs: int):
-    """Results of ``work`` over the images, in input order: in this process, or from a pool of ``jobs``
-    forked workers (fork: they inherit the imported pipeline instead of importing it again)."""
-    if jobs <= 1:
-        yield from map(work, images)
-        return
-    context = multiprocessing.get_context(
-        "fork" if "fork" in multiprocessing.get_all_start_methods() else None
-    )
-    mask = hasattr(signal, "pthread_sigmask")
-    if mask:  # a Ctrl-C while the workers start reaches the main process only, once the pool exists
-        old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-    try:
-        pool = context.Pool(jobs, initializer=_worker_start)
-    finally:
-        if mask:
-            signal.pthread_sigmask(signal.SIG_SETMASK, old)
-    try:
-        yield from pool.imap(work, images)
-    except BaseException:  # Ctrl-C, an unexpected error, or the caller stopping early: no worker outlives it
-        pool.terminate()
-        pool.join()
-        raise
-    pool.close()
-    pool.join()
+def _lost(image: str):
+    return None, None, f"{Path(image).name}: the worker process tracing it died"
 
 
 def run(args) -> int:
-    import core.capture.svg
-    import core.capture.trace  # noqa: F401  (imported before the workers fork, so they need not)
+    with interrupts_deferred():  # a Ctrl-C now stops the command cleanly once the imports are done
+        import core.capture.svg
+        import core.capture.trace  # noqa: F401  (imported before the workers fork, so they need not)
 
-    if args.format == "glif" or args.font:
-        import core.capture.names
-        import core.io.ufo  # noqa: F401
+        if args.format == "glif" or args.font:
+            import core.capture.names
+            import core.io.ufo  # noqa: F401
 
     options = _options(args)
     out_dir = Path(args.out_dir)
     work = partial(trace_file, options=options, fmt=args.format, for_font=bool(args.font))
-    results = _results(args.images, work, job_count(args.jobs, len(args.images)))
+    jobs = job_count(args.jobs, len(args.images))
+    results = ordered_map(work, args.images, jobs, lost=_lost)
     traced = []
     failed = 0
     progress = _Progress(len(args.images))
@@ -210,13 +181,9 @@ def run(args) -> int:
             elif glyph is not None:
                 traced.append(glyph)
             progress.update(k, path.name)
-    except KeyboardInterrupt:
-        progress.close()
-        print("glyphsmith trace: interrupted", file=sys.stderr)
-        return 130
     finally:
-        results.close()
-    progress.close()
+        results.close()  # stops the workers, also on Ctrl-C (core.cli reports that, exit status 130)
+        progress.close()
     if args.font and traced:
         from core.capture.ufo_insert import insert_glyphs
 

@@ -71,9 +71,9 @@ def test_a_job_count_below_one_is_refused(batch, tmp_path, capsys):
 def test_ctrl_c_stops_a_parallel_batch_without_tracebacks_or_partial_files(tmp_path):
     images = tmp_path / "in"
     images.mkdir()
-    img = np.full((160, 160), 255, np.uint8)
-    cv2.putText(img, "Bg", (12, 120), cv2.FONT_HERSHEY_SIMPLEX, 3.5, 0, 9)
-    paths = [images / f"g{k:03d}.png" for k in range(400)]
+    img = np.full((120, 120), 255, np.uint8)
+    cv2.putText(img, "Bg", (8, 90), cv2.FONT_HERSHEY_SIMPLEX, 2.6, 0, 7)
+    paths = [images / f"g{k:03d}.png" for k in range(250)]
     for p in paths:
         cv2.imwrite(str(p), img)
     out = tmp_path / "out"
@@ -95,3 +95,16 @@ def test_ctrl_c_stops_a_parallel_batch_without_tracebacks_or_partial_files(tmp_p
     assert all(name.endswith(".svg") and not name.startswith(".") for name in written)
     with pytest.raises(ProcessLookupError):  # no worker left behind in the group
         os.killpg(proc.pid, 0)
+
+
+def _die_on_three(k: int) -> int:
+    if k == 3:
+        os._exit(1)  # a crash in the worker, as a segfault or the out-of-memory killer would end it
+    return k * k
+
+
+def test_a_worker_that_dies_costs_only_its_own_item():
+    from core.parallel import ordered_map
+
+    results = list(ordered_map(_die_on_three, list(range(12)), 2, lost=lambda k: f"lost {k}"))
+    assert results == [0, 1, 4, "lost 3", *[k * k for k in range(4, 12)]]
