@@ -17,27 +17,105 @@ from core.model import Contour, Glyph, Node, NodeType, Segment, SegmentKind
 CURVED = (SegmentKind.CUBIC, SegmentKind.QUADRATIC, SegmentKind.RATIONAL_CUBIC)
 
 
+def node_sides(contour: Contour, node_index: int) -> tuple[int | None, int | None]:
+    """The segments arriving at and leaving a node (None at the ends of an open contour)."""
+    n = len(contour.nodes)
+    arriving = (node_index - 1) % n if (contour.closed or node_index > 0) else None
+    leaving = node_index if (contour.closed or node_index < n - 1) else None
+    return (
+        arriving if arriving is not None and arriving < len(contour.segments) else None,
+        leaving if leaving is not None and leaving < len(contour.segments) else None,
+    )
+
+
+def _own_handles(seg: Segment) -> bool:
+    """A curve with a free off-curve point at each end (not a conic's shared apex, not automatic tangents)."""
+    return seg.kind in CURVED and len(seg.handles) >= 2
+
+
 def attached_handles(contour: Contour, node_index: int) -> list[tuple[int, int]]:
     """The handles (segment, handle) that travel with a node: the first handle of the segment leaving it
     and the last handle of the segment arriving at it, when those are separate off-curve points."""
+    arriving, leaving = node_sides(contour, node_index)
     out = []
-    n = len(contour.nodes)
-    leaving = node_index if (contour.closed or node_index < n - 1) else None
-    arriving = (node_index - 1) % n if (contour.closed or node_index > 0) else None
     for seg_index, handle_pick in ((leaving, 0), (arriving, -1)):
-        if seg_index is None or seg_index >= len(contour.segments):
-            continue
-        seg = contour.segments[seg_index]
-        if seg.kind in CURVED and len(seg.handles) >= 2:
+        if seg_index is not None and _own_handles(contour.segments[seg_index]):
+            seg = contour.segments[seg_index]
             out.append((seg_index, handle_pick % len(seg.handles)))
     return out
+
+
+def line_tangent(contour: Contour, node_index: int) -> tuple[tuple[int, int], int, np.ndarray] | None:
+    """For a smooth node between a line and a curve with its own handle ("tangent" node in Glyphs): the
+    handle (segment, index), the line's far node, and the unit direction the handle must point (along the
+    line, away from it), so that the curve leaves the line without a kink."""
+    if contour.nodes[node_index].type == NodeType.CORNER:
+        return None
+    arriving, leaving = node_sides(contour, node_index)
+    if arriving is None or leaving is None:
+        return None
+    n = len(contour.nodes)
+    sides = [
+        (contour.segments[arriving], (node_index - 1) % n),
+        (contour.segments[leaving], (node_index + 1) % n),
+    ]
+    lines = [far for seg, far in sides if seg.kind == SegmentKind.LINE]
+    curves = [(k, seg) for k, (seg, _) in enumerate(sides) if _own_handles(seg)]
+    if len(lines) != 1 or len(curves) != 1:
+        return None
+    node, far = contour.nodes[node_index], contour.nodes[lines[0]]
+    u = np.array([node.x - far.x, node.y - far.y])
+    length = float(np.hypot(*u))
+    if length == 0:
+        return None
+    k, seg = curves[0]
+    handle = (arriving, len(seg.handles) - 1) if k == 0 else (leaving, 0)
+    return handle, lines[0], u / length
+
+
+MIN_HANDLE = 1.0  # font units: a handle held to a line stops this far from its node
+
+
+def align_to_line(contour: Contour, node_index: int, project: bool = False) -> None:
+    """Point the curve handle of a smooth node next to a line along the line: turned with its length kept
+    (the node or the line moved), or, with ``project``, the dragged handle slid onto the line's extension."""
+    found = line_tangent(contour, node_index)
+    if found is None:
+        return
+    (si, hi), _, u = found
+    node = contour.nodes[node_index]
+    hx, hy = contour.segments[si].handles[hi]
+    v = np.array([hx - node.x, hy - node.y])
+    length = max(float(v @ u), MIN_HANDLE) if project else float(np.hypot(*v))
+    contour.segments[si].handles[hi] = (node.x + length * u[0], node.y + length * u[1])
+
+
+def make_smooth(contour: Contour, node_index: int) -> None:
+    """Give a node just made smooth (or G2) one tangent: the handles either side are turned onto the line
+    through them (lengths kept), or the curve's handle onto an adjacent line. Two lines stay as they are."""
+    if line_tangent(contour, node_index) is not None:
+        align_to_line(contour, node_index)
+        return
+    handles = attached_handles(contour, node_index)
+    if len(handles) != 2:
+        return
+    node = np.array(contour.nodes[node_index].pos, float)
+    (so, ho), (si, hi) = handles  # leaving first, then arriving
+    out_h = np.array(contour.segments[so].handles[ho], float)
+    in_h = np.array(contour.segments[si].handles[hi], float)
+    d = out_h - in_h
+    if not np.hypot(*d) > 0:
+        return
+    d /= np.hypot(*d)
+    contour.segments[so].handles[ho] = tuple(node + float(np.hypot(*(out_h - node))) * d)
+    contour.segments[si].handles[hi] = tuple(node - float(np.hypot(*(in_h - node))) * d)
 
 
 def opposite_handle(contour: Contour, seg_index: int, handle_index: int) -> tuple[int, int, int] | None:
     """For a handle next to a smooth node, (node, segment, handle) of the handle on the node's other side."""
     seg = contour.segments[seg_index]
     n = len(contour.nodes)
-    if len(seg.handles) < 2 or seg.kind not in CURVED:
+    if not _own_handles(seg):
         return None
     if handle_index == 0:
         node = seg_index
@@ -52,7 +130,7 @@ def opposite_handle(contour: Contour, seg_index: int, handle_index: int) -> tupl
     if other_seg is None or other_seg >= len(contour.segments) or contour.nodes[node].type == NodeType.CORNER:
         return None
     other = contour.segments[other_seg]
-    if other.kind not in CURVED or len(other.handles) < 2:
+    if not _own_handles(other):
         return None
     return node, other_seg, pick % len(other.handles)
 

@@ -40,7 +40,11 @@ def selected_segments(canvas: GlyphCanvas) -> list[tuple[int, int]]:
 def set_node_type(canvas: GlyphCanvas, node_type: NodeType) -> None:
     with canvas.edit(f"Set Node Type {NODE_LABELS[node_type]}"):
         for ci, ni in canvas.selection.nodes:
-            canvas.glyph.contours[ci].nodes[ni].type = node_type
+            contour = canvas.glyph.contours[ci]
+            was_corner = contour.nodes[ni].type == NodeType.CORNER
+            contour.nodes[ni].type = node_type
+            if was_corner and node_type != NodeType.CORNER:
+                editing.make_smooth(contour, ni)
 
 
 def set_segment_kind(

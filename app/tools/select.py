@@ -9,6 +9,7 @@ from PyQt6.QtGui import QColor, QPainter, QPen
 
 from app.canvas.selection import Selection
 from app.canvas.shape_handles import ASPLINE_KNOB, TensionDrag, conic_weight_at, drag_aspline
+from app.editing import make_smooth
 from app.tools.base import Tool
 from app.tools.moving import PointMover
 from core.model import NodeType, SegmentKind
@@ -142,6 +143,8 @@ class SelectTool(Tool):
             target = canvas.glyph.contours[node[0]].nodes[node[1]]
             with canvas.edit("Toggle Smooth"):
                 target.type = NodeType.CORNER if target.type != NodeType.CORNER else NodeType.SMOOTH
+                if target.type == NodeType.SMOOTH:
+                    make_smooth(canvas.glyph.contours[node[0]], node[1])
             return
         segment = canvas.segment_at(x, y)
         if segment is not None:
