@@ -1,8 +1,9 @@
 """Moving selected nodes and handles: a node carries its attached handles, a lone handle at a smooth
 node turns the opposite handle with it, and the curve handle of a smooth node next to a line stays on the
 line's extension (turned when the line moves, slid along it when dragged). Positions are set from where
-the drag started, so rounding (snapping) never accumulates. ``move_by`` reports what the scene must refit: the nodes that moved and
-the end nodes of segments whose handles moved (SplineContour.update reads hand-set handles afresh)."""
+the drag started, so rounding (snapping) never accumulates. ``move_by`` reports what the scene must
+refit: the nodes that moved and the end nodes of segments whose handles moved (SplineContour.update reads
+hand-set handles afresh)."""
 
 from __future__ import annotations
 
