@@ -14,6 +14,7 @@ import os
 import signal
 import sys
 import tempfile
+from contextlib import contextmanager
 from functools import partial
 from pathlib import Path
 
@@ -54,17 +55,32 @@ def add_arguments(parser) -> None:
     )
 
 
-def write_atomic(path: Path, data: str) -> None:
-    """Write text to a temporary sibling and move it over ``path``: never a half-written file."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+@contextmanager
+def interrupts_held():
+    """Hold Ctrl-C (SIGINT) off for the block; one that came meanwhile is raised just after it."""
+    if not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
     try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+def write_atomic(path: Path, data: str) -> None:
+    """Write text to a temporary sibling and move it over ``path``: never a half-written file, and no
+    temporary left behind by a Ctrl-C (held off from creating the temporary until it is moved)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with interrupts_held():
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as f:
+                f.write(data)
+            os.replace(tmp, path)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
 
 
 class _Progress:
@@ -161,14 +177,10 @@ def _results(images: list[str], work, jobs: int):
     context = multiprocessing.get_context(
         "fork" if "fork" in multiprocessing.get_all_start_methods() else None
     )
-    mask = hasattr(signal, "pthread_sigmask")
-    if mask:  # a Ctrl-C while the workers start reaches the main process only, once the pool exists
-        old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-    try:
+    with (
+        interrupts_held()
+    ):  # a Ctrl-C while the workers start reaches the main process only, once the pool exists
         pool = context.Pool(jobs, initializer=_worker_start)
-    finally:
-        if mask:
-            signal.pthread_sigmask(signal.SIG_SETMASK, old)
     try:
         yield from pool.imap(work, images)
     except BaseException:  # Ctrl-C, an unexpected error, or the caller stopping early: no worker outlives it
