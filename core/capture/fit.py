@@ -16,6 +16,7 @@ import numpy as np
 
 from core.capture.arclength import cumulative_length, points_at
 from core.capture.bezier_fit import fit_cubic
+from core.capture.boundary import polygon_area
 from core.capture.conic_fit import circle_nodes, fit_circle, fit_conic_weight
 from core.capture.smooth import smooth_boundary
 
@@ -216,7 +217,16 @@ def fit_span(
     unknowns = (1 if d0 is not None else 2) + (1 if d3 is not None else 2)
     if len(pts) < unknowns + 1:  # too few points to solve: handles a third of the chord along the tangents
         if chord is None or (d0 is None and d3 is None):
-            return [Piece("line", p0, [], {}, smooth_start)]
+            if chord is None or len(pts) == 0:
+                return [Piece("line", p0, [], {}, smooth_start)]
+            # a few points off the chord (a serif's end, a notch a pixel or two across): a polygon vertex
+            # at the farthest one, as the pixels show it, rather than a line that cuts the feature off
+            w = pts - p0
+            m = int(np.argmax(np.abs(w[:, 0] * chord[1] - w[:, 1] * chord[0])))
+            q = pts[m]
+            return fit_span(pts[:m], p0, q, None, None, settings, smooth_start, depth + 1) + fit_span(
+                pts[m + 1 :], q, p3, None, None, settings, False, depth + 1
+            )
         third = float(np.hypot(*(p3 - p0))) / 3.0
         h1 = p0 + third * (d0 if d0 is not None else chord)
         h2 = p3 - third * (d3 if d3 is not None else chord)
@@ -303,7 +313,10 @@ def _fit_boundary(
     if len(corners) == 0 and settings.conics:
         circle = fit_circle(raw)
         if circle is not None and circle[2] <= 1.5 * settings.tolerance:
-            arcs = [Piece("conic", p, [a], {"weight": SQRT_HALF}, True) for p, a in circle_nodes(*circle[:2])]
+            ring = circle_nodes(*circle[:2])
+            if polygon_area(raw) > 0:  # a hole: the arcs run clockwise on screen, as its points do
+                ring = [(ring[-k % 4][0], ring[(-k - 1) % 4][1]) for k in range(4)]
+            arcs = [Piece("conic", p, [a], {"weight": SQRT_HALF}, True) for p, a in ring]
             return arcs, [0] * 4
     sm = smooth_boundary(raw, corners, settings.smooth_passes)
     s, total = cumulative_length(sm)
