@@ -23,7 +23,7 @@ from fontTools.ttLib import TTFont
 
 from core.errors import GlyphsmithError
 from core.io.atomic_file import atomic_path
-from core.io.export import tables
+from core.io.export import names, tables
 from core.io.export.features import compile_features
 from core.io.export.outlines import ROUNDING_ERROR, ModelGlyphSet, Outline, glyph_outline
 from core.model import Contour, Font, Glyph, Node, Segment
@@ -303,7 +303,11 @@ def compile_font(
     fb.setupPost(keepGlyphNames=truetype, **tables.post_values(font.info, m))
     fb.updateHead(fontRevision=tables.font_revision(font.info), macStyle=tables.mac_style(font.info, family))
     compile_features(fb.font, font.features, font.kerning, font.groups, warn, include_dir)
+    tt_font = fb.font
+    renames = names.production_names(glyphs, order, font.lib, warn)
+    if renames:
+        tt_font = names.renamed(tt_font, renames)
     if fmt == "woff2":
-        fb.font.flavor = "woff2"
+        tt_font.flavor = "woff2"
     approximation = CUBIC_MAX_ERROR + (max_error if truetype else 0.0)
-    return fb.font, BuildReport(None, fmt, len(order), approximation, ROUNDING_ERROR, warnings)
+    return tt_font, BuildReport(None, fmt, len(order), approximation, ROUNDING_ERROR, warnings)
