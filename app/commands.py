@@ -13,7 +13,7 @@ from dataclasses import fields
 from PyQt6.QtGui import QUndoCommand
 
 from app.document import FontDocument
-from core.model import FontInfo, Glyph
+from core.model import FontInfo, Glyph, Layer
 
 GLYPH_FIELDS = [f.name for f in fields(Glyph)]
 
@@ -104,19 +104,31 @@ class DeleteGlyphs(QUndoCommand):
         self.doc.glyphListChanged.emit()
 
 
-def rename_glyph(doc: FontDocument, old: str, new: str) -> None:
-    """Rename a glyph everywhere the font refers to it: glyph order, components, kerning and groups."""
+def rename_glyph(doc: FontDocument, old: str, new: str, layers: list[Layer] | None = None) -> list[Layer]:
+    """Rename a glyph everywhere the font refers to it: glyph order, components, kerning, groups, and its
+    namesakes in ``layers`` (by default the other layers that have it and not the new name); return those."""
     font = doc.font
-    font.glyphs = {(new if k == old else k): v for k, v in font.glyphs.items()}
-    font.glyphs[new].name = new
+    font.glyphs = _renamed(font.glyphs, old, new)
+    if layers is None:
+        layers = [layer for layer in font.layers if old in layer.glyphs and new not in layer.glyphs]
+    for layer in layers:
+        layer.glyphs = _renamed(layer.glyphs, old, new)
     font.glyph_order = [new if n == old else n for n in font.glyph_order]
-    for glyph in font.glyphs.values():
+    for glyph in [*font.glyphs.values(), *(g for layer in font.layers for g in layer.glyphs.values())]:
         for component in glyph.components:
             if component.base == old:
                 component.base = new
     font.kerning = {(new if a == old else a, new if b == old else b): v for (a, b), v in font.kerning.items()}
     font.groups = {k: [new if n == old else n for n in v] for k, v in font.groups.items()}
     doc.glyphListChanged.emit()
+    return layers
+
+
+def _renamed(glyphs: dict[str, Glyph], old: str, new: str) -> dict[str, Glyph]:
+    """The glyphs with ``old`` renamed to ``new``, in the same order."""
+    out = {(new if name == old else name): glyph for name, glyph in glyphs.items()}
+    out[new].name = new
+    return out
 
 
 class RenameGlyph(QUndoCommand):
@@ -125,12 +137,13 @@ class RenameGlyph(QUndoCommand):
         if new in doc.font.glyphs:
             raise ValueError(f"glyph {new!r} already exists")
         self.doc, self.old, self.new = doc, old, new
+        self.layers: list[Layer] | None = None  # the other layers renamed in, found on the first redo
 
     def redo(self) -> None:
-        rename_glyph(self.doc, self.old, self.new)
+        self.layers = rename_glyph(self.doc, self.old, self.new, self.layers)
 
     def undo(self) -> None:
-        rename_glyph(self.doc, self.new, self.old)
+        rename_glyph(self.doc, self.new, self.old, self.layers)
 
 
 class SetUnicodes(QUndoCommand):

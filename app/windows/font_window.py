@@ -7,7 +7,7 @@ from pathlib import Path
 
 from PyQt6.QtCore import Qt, pyqtSignal
 from PyQt6.QtGui import QAction, QCloseEvent, QKeySequence
-from PyQt6.QtWidgets import QApplication, QFileDialog, QInputDialog, QMainWindow, QMessageBox
+from PyQt6.QtWidgets import QApplication, QFileDialog, QInputDialog, QLabel, QMainWindow, QMessageBox
 
 from app.autosave import Autosaver
 from app.background import IMAGE_FILTER
@@ -24,13 +24,21 @@ from app.windows.glyph_window import GlyphWindow
 from core.errors import GlyphsmithError
 from core.io import open_font
 from core.io.ufo import write_font
-from core.model import Glyph
+from core.model import Font, Glyph
 
 FONT_FILTER = "Fonts (*.ufo *.otf *.ttf);;UFO (*.ufo);;OpenType (*.otf *.ttf)"
 BINARY_FILTER = "OpenType (*.otf *.ttf)"
 
 # Open font windows; a window leaves this set when it closes.
 WINDOWS: set[FontWindow] = set()
+
+
+def layers_text(font: Font) -> str:
+    """The font's layers for the status bar, or "" when it has only the one that is edited."""
+    if not font.layers:
+        return ""
+    others = ", ".join(f"{layer.name} ({len(layer.glyphs)})" for layer in font.layers)
+    return f"Layers: {font.default_layer.name} (edited); kept as they are: {others}"
 
 
 def load_document(path: Path) -> FontDocument:
@@ -72,6 +80,12 @@ class FontWindow(QMainWindow):
         doc.glyphListChanged.connect(self._close_removed_glyph_windows)
         self._update_title()
         self.setWindowModified(doc.modified)
+        # Other layers are kept on saving but not shown or edited anywhere else: name them here.
+        self.layers_label = QLabel(layers_text(doc.font))
+        self.layers_label.setToolTip(
+            "Only the default layer is edited and exported; the others are saved as they were read."
+        )
+        self.statusBar().addPermanentWidget(self.layers_label)
         for warning in doc.warnings:
             self.statusBar().showMessage(warning)
 

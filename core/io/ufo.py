@@ -1,15 +1,18 @@
 """UFO 3 sources read into the model and written back (ufoLib2), losslessly for us and valid for others.
 
 Every fontinfo attribute is kept (ours in FontInfo's fields, the rest in ``FontInfo.extra`` as plain plist
-values), as are glyph order, kerning, groups, features, lib, images, data, and per glyph: unicodes, advances,
-anchors, guidelines, image reference, note and lib. What UFO cannot say (conic and rational cubic segments,
-their parameters, g2 nodes, contour scheme settings) goes into the glyph lib under ``LIB_KEY`` while the
-.glif points hold the cubic equivalent. On reading, that lib data is used only if it still draws exactly the
-points in the file (recognised at once by a fingerprint of the points written with it, else by drawing it
-again); otherwise another editor changed the outline, the points win, and a warning says so.
+values), as are glyph order, kerning, groups, features, lib, images, data, every layer (name, colour, lib and
+glyphs; the default one is edited, the others are kept as read), and per glyph: unicodes, advances, anchors,
+guidelines, components, image reference, note, lib, the identifiers of contours, points, components, anchors
+and guidelines, point names and each closed contour's starting point. What UFO cannot say (conic and
+rational cubic segments, their parameters, g2 nodes, contour scheme settings) goes into the glyph lib under
+``LIB_KEY`` while the .glif points hold the cubic equivalent. On reading, that lib data is used only if it
+still draws exactly the points in the file (recognised at once by a fingerprint of the points written with
+it, else by drawing it again); otherwise another editor changed the outline, the points win, and a warning
+says so. Identifiers, point names and starting points are read from the file's points either way.
 
-Only the default layer is read and written. Saving is atomic: the whole UFO is written to a temporary
-sibling directory and swapped in by renames, so an interrupted save leaves the previous UFO as it was.
+Saving is atomic: the whole UFO is written to a temporary sibling directory and swapped in by renames, so an
+interrupted save leaves the previous UFO as it was.
 """
 
 from __future__ import annotations
@@ -33,9 +36,29 @@ from fontTools.ufoLib.errors import UFOLibError
 from fontTools.ufoLib.glifLib import writeGlyphToString
 
 from core.errors import GlyphsmithError, deliver_warnings, one_line
-from core.model import Anchor, Contour, Font, FontInfo, Glyph, Guideline, ImageRef, Node, Segment
+from core.model import (
+    Anchor,
+    Contour,
+    Font,
+    FontInfo,
+    Glyph,
+    Guideline,
+    ImageRef,
+    Layer,
+    LayerInfo,
+    Node,
+    Segment,
+)
 from core.model.contour import NodeType, SegmentKind
-from core.model.pens import IMPLIED_NODE, SPLINE_KINDS, ModelPointPen, PenPoint, contour_points, draw_points
+from core.model.pens import (
+    IMPLIED_NODE,
+    SPLINE_KINDS,
+    ModelPointPen,
+    PenPoint,
+    contour_points,
+    draw_points,
+    label_points,
+)
 
 LIB_KEY = "org.glyphsmith.contours"
 # A fingerprint of the .glif points written beside LIB_KEY: when the file's points still have it, the lib data
@@ -139,11 +162,13 @@ def _save_atomically(source: ufoLib2.Font, path: Path) -> None:
 def _font_from_ufo(source: ufoLib2.Font, messages: list[str]) -> Font:
     lib = _plain(dict(source.lib))
     order = lib.pop(GLYPH_ORDER_KEY, None)
-    layer = source.layers.defaultLayer
-    glyphs = {g.name: _glyph_from_ufo(g, messages) for g in layer}
-    others = [other.name for other in source.layers if other is not layer]
-    if others:
-        messages.append(f"layers other than the default are not kept: {', '.join(others)}")
+    default = source.layers.defaultLayer
+    glyphs = _glyphs_from_ufo(default, messages)
+    layers = [
+        Layer(layer.name, layer.color, _plain(dict(layer.lib)), _glyphs_from_ufo(layer, messages))
+        for layer in source.layers
+        if layer is not default
+    ]
     return Font(
         info=_info_from_ufo(source.info),
         glyphs=glyphs,
@@ -154,7 +179,13 @@ def _font_from_ufo(source: ufoLib2.Font, messages: list[str]) -> Font:
         lib=lib,
         images={name: bytes(source.images[name]) for name in source.images},
         data={name: bytes(source.data[name]) for name in source.data},
+        default_layer=LayerInfo(default.name, default.color, _plain(dict(default.lib))),
+        layers=layers,
     )
+
+
+def _glyphs_from_ufo(layer: ufo.Layer, messages: list[str]) -> dict[str, Glyph]:
+    return {g.name: _glyph_from_ufo(g, messages) for g in layer}
 
 
 def _info_from_ufo(info: ufo.Info) -> FontInfo:
@@ -189,7 +220,7 @@ def _glyph_from_ufo(source: ufo.Glyph, messages: list[str]) -> Glyph:
     stored = lib.pop(LIB_KEY, None)
     digest = lib.pop(POINTS_KEY, None)
     if stored is not None:
-        contours = _stored_contours(source, stored, digest, contours, messages)
+        contours = _stored_contours(source, stored, digest, pen, messages)
     opacity = lib.pop(IMAGE_OPACITY_KEY, 1.0)
     image = None
     if source.image.fileName is not None:
@@ -202,7 +233,7 @@ def _glyph_from_ufo(source: ufo.Glyph, messages: list[str]) -> Glyph:
         width=source.width,
         contours=contours,
         components=pen.components,
-        anchors=[Anchor(a.name or "", a.x, a.y, a.color) for a in source.anchors],
+        anchors=[Anchor(a.name or "", a.x, a.y, a.color, a.identifier) for a in source.anchors],
         guidelines=[_guideline_from_ufo(g) for g in source.guidelines],
         image=image,
         note=source.note,
@@ -212,33 +243,40 @@ def _glyph_from_ufo(source: ufo.Glyph, messages: list[str]) -> Glyph:
 
 
 def _guideline_from_ufo(g: ufo.Guideline) -> Guideline:
-    """UFO guidelines with only x are vertical, with only y horizontal; the model always has all three."""
-    angle = g.angle if g.angle is not None else (90.0 if g.y is None else 0.0)
-    return Guideline(g.x or 0.0, g.y or 0.0, angle, g.name, g.color)
+    return Guideline(g.x, g.y, g.angle, g.name, g.color, g.identifier)
 
 
 def _stored_contours(
-    source: ufo.Glyph, stored: Any, digest: Any, from_points: list[Contour], messages: list[str]
+    source: ufo.Glyph, stored: Any, digest: Any, from_points: ModelPointPen, messages: list[str]
 ) -> list[Contour]:
-    """The contours from the lib data if they still draw the file's points; else the points, and a warning."""
+    """The contours from the lib data if they still draw the file's points; else the points, and a warning.
+
+    The lib data says nothing of identifiers, point names and starting points: those come from the file's
+    points (``from_points``, the file read by a ModelPointPen), which the lib contours draw one for one.
+    """
     in_file = _glif_points(source)
     try:
         contours = [_contour_from_lib(c) for c in stored]
-        if digest is not None and digest == _points_digest(in_file):
-            return contours
-        drawn = [contour_points(c) for c in contours]
+        if len(contours) == len(from_points.contours):
+            for contour, read in zip(contours, from_points.contours, strict=True):
+                contour.identifier, contour.leading_offcurves = read.identifier, read.leading_offcurves
+        if digest is None or digest != _points_digest(in_file):
+            drawn = [contour_points(c) for c in contours]
+            if not _same_points(drawn, in_file):
+                messages.append(
+                    f"glyph {source.name!r}: outline was changed by another editor; using the points in the "
+                    "file (its conic and rational cubic segments and shape parameters are dropped)"
+                )
+                return from_points.contours
+        for contour, labels in zip(contours, from_points.labels, strict=True):
+            if any(a is not None or b is not None for a, b in labels):
+                label_points(contour, labels)
     except (ValueError, TypeError, KeyError, IndexError, AttributeError) as exc:
         messages.append(
             f"glyph {source.name!r}: unreadable {LIB_KEY} data ({one_line(exc)}); "
             "using the points in the file"
         )
-        return from_points
-    if not _same_points(drawn, in_file):
-        messages.append(
-            f"glyph {source.name!r}: outline was changed by another editor; using the points in the file "
-            "(its conic and rational cubic segments and shape parameters are dropped)"
-        )
-        return from_points
+        return from_points.contours
     return contours
 
 
@@ -297,10 +335,17 @@ def _params(data: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def _font_to_ufo(font: Font) -> ufoLib2.Font:
-    target = ufoLib2.Font()
-    _info_to_ufo(font.info, target.info)
+    info = font.default_layer
+    default = ufo.Layer(info.name, color=info.color, lib=info.lib, default=True)
     for glyph in font.ordered_glyphs():
-        _glyph_to_ufo(glyph, target.newGlyph(glyph.name))
+        _glyph_to_ufo(glyph, default.newGlyph(glyph.name))
+    layers = [default]
+    for layer in font.layers:
+        layers.append(ufo.Layer(layer.name, color=layer.color, lib=layer.lib))
+        for glyph in layer.glyphs.values():
+            _glyph_to_ufo(glyph, layers[-1].newGlyph(glyph.name))
+    target = ufoLib2.Font(layers=ufo.LayerSet.from_iterable(layers))
+    _info_to_ufo(font.info, target.info)
     target.lib.update(font.lib)
     target.glyphOrder = list(font.glyph_order)
     target.kerning.update(font.kerning)
@@ -326,9 +371,10 @@ def _glyph_to_ufo(glyph: Glyph, target: ufo.Glyph) -> None:
     target.height = glyph.height
     draw_points(glyph, target.getPointPen())
     for a in glyph.anchors:
-        target.appendAnchor(ufo.Anchor(a.x, a.y, a.name or None, a.color))
+        target.appendAnchor(ufo.Anchor(a.x, a.y, a.name or None, a.color, a.identifier))
     for g in glyph.guidelines:
-        target.appendGuideline(ufo.Guideline(x=g.x, y=g.y, angle=g.angle, name=g.name, color=g.color))
+        target.appendGuideline(ufo.Guideline(g.x, g.y, g.angle, g.name, g.color, g.identifier))
+    _drop_repeated_identifiers(target)
     if glyph.image is not None:
         target.image = ufo.Image(glyph.image.file_name, Transform(*glyph.image.transform), glyph.image.color)
     target.note = glyph.note
@@ -338,6 +384,20 @@ def _glyph_to_ufo(glyph: Glyph, target: ufo.Glyph) -> None:
     if any(_needs_lib(c) for c in glyph.contours):
         target.lib[LIB_KEY] = [_contour_to_lib(c) for c in glyph.contours]
         target.lib[POINTS_KEY] = _points_digest(_glif_points(target))
+
+
+def _drop_repeated_identifiers(glyph: ufo.Glyph) -> None:
+    """Keep each identifier on its first owner only: a .glif may use one just once, and edits that copy a
+    node (breaking a contour makes its node both ends) would otherwise make the glyph unwritable."""
+    seen: set[str] = set()
+    owners = [*glyph.contours, *(p for c in glyph.contours for p in c), *glyph.components]
+    for owner in [*owners, *glyph.anchors, *glyph.guidelines]:
+        if owner.identifier is None:
+            continue
+        if owner.identifier in seen:
+            owner.identifier = None
+        else:
+            seen.add(owner.identifier)
 
 
 def _needs_lib(contour: Contour) -> bool:

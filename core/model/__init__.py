@@ -1,7 +1,7 @@
 """The glyph model: plain data for what the designer means; all geometry is derived elsewhere."""
 
 from core.model.contour import Contour, Node, NodeType, Segment, SegmentKind
-from core.model.font import Font, FontInfo
+from core.model.font import Font, FontInfo, Layer, LayerInfo
 from core.model.glyph import Anchor, Component, Glyph, Guideline, ImageRef
 
 __all__ = [
@@ -13,6 +13,8 @@ __all__ = [
     "Glyph",
     "Guideline",
     "ImageRef",
+    "Layer",
+    "LayerInfo",
     "Node",
     "NodeType",
     "Segment",

@@ -15,6 +15,9 @@ from dataclasses import dataclass, field
 from enum import StrEnum
 
 Point = tuple[float, float]
+# A UFO point's identifier and name (either may be None): kept so that what other tools attach to points
+# (public.objectLibs entries, TrueType instructions, names) survives a round trip.
+PointLabel = tuple[str | None, str | None]
 
 
 class NodeType(StrEnum):
@@ -45,18 +48,20 @@ class SegmentKind(StrEnum):
 
 @dataclass(slots=True)
 class Node:
-    """An on-curve point."""
+    """An on-curve point, with the UFO identifier and name it was read with (None when it has none)."""
 
     x: float
     y: float
     type: NodeType = NodeType.CORNER
+    identifier: str | None = None
+    name: str | None = None
 
     @property
     def pos(self) -> Point:
         return (self.x, self.y)
 
     def copy(self) -> Node:
-        return Node(self.x, self.y, self.type)
+        return Node(self.x, self.y, self.type, self.identifier, self.name)
 
 
 @dataclass(slots=True)
@@ -66,14 +71,19 @@ class Segment:
     ``handles`` holds off-curve points in order: two for a cubic, one or more for a quadratic
     (TrueType implied on-curve points between them), the apex for a conic, and for a rational
     cubic either none (tangents come from the contour's scheme) or two (tangents set by hand).
+
+    ``point_labels``: the (identifier, name) of each off-curve or intermediate .glif point this segment
+    writes before its end node (its handles, or for the kinds drawn as cubics the points of those cubics),
+    as read; empty when none had any. They are written back only while the count still matches.
     """
 
     kind: SegmentKind = SegmentKind.LINE
     handles: list[Point] = field(default_factory=list)
     params: dict[str, float] = field(default_factory=dict)
+    point_labels: list[PointLabel] = field(default_factory=list)
 
     def copy(self) -> Segment:
-        return Segment(self.kind, list(self.handles), dict(self.params))
+        return Segment(self.kind, list(self.handles), dict(self.params), list(self.point_labels))
 
 
 @dataclass(slots=True)
@@ -82,12 +92,18 @@ class Contour:
 
     ``params`` holds the contour's scheme settings for rational cubic runs, e.g.
     ``{"continuity": "c2", "tangents": "bessel"}``; empty means the scheme's defaults.
+
+    ``identifier`` is the UFO contour identifier. ``leading_offcurves``: how many off-curve points of the
+    last segment the closed contour's .glif point list starts with, before node 0 (TrueType-derived UFOs
+    often start so); kept because point order is what TrueType instructions and interpolation go by.
     """
 
     nodes: list[Node] = field(default_factory=list)
     segments: list[Segment] = field(default_factory=list)
     closed: bool = True
     params: dict[str, str] = field(default_factory=dict)
+    identifier: str | None = None
+    leading_offcurves: int = 0
 
     def __post_init__(self) -> None:
         self.validate()
@@ -125,13 +141,20 @@ class Contour:
 
     def copy(self) -> Contour:
         return Contour(
-            [n.copy() for n in self.nodes], [s.copy() for s in self.segments], self.closed, dict(self.params)
+            [n.copy() for n in self.nodes],
+            [s.copy() for s in self.segments],
+            self.closed,
+            dict(self.params),
+            self.identifier,
+            self.leading_offcurves,
         )
 
     def reversed(self) -> Contour:
         """The same outline drawn the other way round, each segment reversed by its kind's reverser
         (``SEGMENT_REVERSERS``): handles in reverse order, rational cubic v and w swapped, and for kinds
-        defined in other packages whatever their reverser computes. ValueError for a kind with none."""
+        defined in other packages whatever their reverser computes. ValueError for a kind with none.
+        Nodes keep their identifiers; a segment's point labels go with it, reversed, while the reversed
+        segment has as many handles."""
         n = len(self.nodes)
         if n == 0:
             return self.copy()
@@ -146,8 +169,11 @@ class Contour:
             reverser = SEGMENT_REVERSERS.get(s.kind)
             if reverser is None:
                 raise ValueError(f"no reverser registered for {s.kind} segments (see register_reverser)")
-            out.append(reverser(nodes[(k + 1) % n].pos, nodes[k].pos, s))
-        return Contour(nodes, out, self.closed, dict(self.params))
+            flipped = reverser(nodes[(k + 1) % n].pos, nodes[k].pos, s)
+            if len(flipped.handles) == len(s.handles):
+                flipped.point_labels = list(reversed(s.point_labels))
+            out.append(flipped)
+        return Contour(nodes, out, self.closed, dict(self.params), self.identifier)
 
 
 SegmentReverser = Callable[[Point, Point, Segment], Segment]

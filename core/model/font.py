@@ -1,4 +1,4 @@
-"""Fonts: info, glyphs in glyph order, kerning, groups, features and lib, all kept on a round trip."""
+"""Fonts: info, glyphs in glyph order, kerning, groups, features, lib and layers, all kept on a round trip."""
 
 from __future__ import annotations
 
@@ -26,7 +26,34 @@ class FontInfo:
 
 
 @dataclass(slots=True)
+class LayerInfo:
+    """A UFO layer's name (layercontents.plist) and its layerinfo.plist: colour and lib."""
+
+    name: str = "public.default"
+    color: str | None = None  # UFO colour string "r,g,b,a", or None
+    lib: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass(slots=True)
+class Layer(LayerInfo):
+    """A layer other than the default (a background, a sketch, another editor's master) with its glyphs.
+
+    Glyphsmith edits and exports only the default layer (``Font.glyphs``); these are kept as read and
+    written back, so that opening and saving a font loses none of them.
+    """
+
+    glyphs: dict[str, Glyph] = field(default_factory=dict)
+
+    def copy(self) -> Layer:
+        glyphs = {name: glyph.copy() for name, glyph in self.glyphs.items()}
+        return Layer(self.name, self.color, _copy.deepcopy(self.lib), glyphs)
+
+
+@dataclass(slots=True)
 class Font:
+    """A font: ``glyphs`` is the default layer (the one edited and exported), described by
+    ``default_layer``; ``layers`` are the others, in their UFO order after it."""
+
     info: FontInfo = field(default_factory=FontInfo)
     glyphs: dict[str, Glyph] = field(default_factory=dict)
     glyph_order: list[str] = field(default_factory=list)
@@ -36,6 +63,8 @@ class Font:
     lib: dict[str, Any] = field(default_factory=dict)
     images: dict[str, bytes] = field(default_factory=dict)
     data: dict[str, bytes] = field(default_factory=dict)
+    default_layer: LayerInfo = field(default_factory=LayerInfo)
+    layers: list[Layer] = field(default_factory=list)
 
     def ordered_glyphs(self) -> list[Glyph]:
         """Glyphs in glyph order (each once), then any not listed there in insertion order."""
@@ -60,4 +89,6 @@ class Font:
             _copy.deepcopy(self.lib),
             dict(self.images),
             dict(self.data),
+            _copy.deepcopy(self.default_layer),
+            [layer.copy() for layer in self.layers],
         )

@@ -1,4 +1,8 @@
-"""Glyphs: contours, components, anchors, guidelines and a background image reference."""
+"""Glyphs: contours, components, anchors, guidelines and a background image reference.
+
+Components, anchors and guidelines carry the UFO identifier they were read with (None when they had none),
+so that data other tools key by identifier (``public.objectLibs`` in the glyph lib) stays attached.
+"""
 
 from __future__ import annotations
 
@@ -15,9 +19,10 @@ IDENTITY: Transform = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
 class Component:
     base: str
     transform: Transform = IDENTITY
+    identifier: str | None = None
 
     def copy(self) -> Component:
-        return Component(self.base, self.transform)
+        return Component(self.base, self.transform, self.identifier)
 
 
 @dataclass(slots=True)
@@ -26,21 +31,26 @@ class Anchor:
     x: float
     y: float
     color: str | None = None  # UFO colour string "r,g,b,a", or None
+    identifier: str | None = None
 
     def copy(self) -> Anchor:
-        return Anchor(self.name, self.x, self.y, self.color)
+        return Anchor(self.name, self.x, self.y, self.color, self.identifier)
 
 
 @dataclass(slots=True)
 class Guideline:
-    x: float = 0.0
-    y: float = 0.0
-    angle: float = 0.0
+    """A guideline as UFO states it: x alone is a vertical line, y alone a horizontal one, and all three
+    a line through (x, y) at ``angle`` degrees; kept in that form so that it is written back the same."""
+
+    x: float | None = None
+    y: float | None = None
+    angle: float | None = None
     name: str | None = None
     color: str | None = None  # UFO colour string "r,g,b,a", or None
+    identifier: str | None = None
 
     def copy(self) -> Guideline:
-        return Guideline(self.x, self.y, self.angle, self.name, self.color)
+        return Guideline(self.x, self.y, self.angle, self.name, self.color, self.identifier)
 
 
 @dataclass(slots=True)

@@ -11,17 +11,24 @@ A TrueType contour made only of off-curve points becomes one node at the implied
 last and first off-curve points, with a single quadratic segment through all of them, marked by
 ``IMPLIED_NODE`` in the contour's params; it draws back as an all-off-curve contour while that node still
 sits at the implied point.
+
+Identifiers travel both ways: contours, points (nodes' own, the rest as their segment's ``point_labels``) and
+components are drawn with the identifiers and names they were read with, and a closed contour starts its
+points where it did in the file (``Contour.leading_offcurves``). ``slotted_points`` says which node or
+segment each drawn point belongs to.
 """
 
 from __future__ import annotations
 
+import contextlib
+from collections import Counter
 from collections.abc import Sequence
 from typing import Any
 
 from fontTools.pens.basePen import decomposeSuperBezierSegment
 from fontTools.pens.pointPen import AbstractPointPen, PointToSegmentPen, SegmentToPointPen
 
-from core.model.contour import Contour, Node, NodeType, Point, Segment, SegmentKind
+from core.model.contour import Contour, Node, NodeType, Point, PointLabel, Segment, SegmentKind
 from core.model.glyph import Component, Glyph
 
 # Contour params key marking a node that stands for TrueType's implied on-curve point (see module doc).
@@ -53,49 +60,100 @@ def draw_glyph(glyph: Glyph, pen: Any) -> None:
 
 
 def draw_points(glyph: Glyph, point_pen: Any) -> None:
-    """Draw the glyph's contours and components into a fontTools point pen."""
+    """Draw the glyph's contours and components into a fontTools point pen, with their identifiers and the
+    identifiers and names of their points."""
     for contour in glyph.contours:
         draw_contour_points(contour, point_pen)
     for component in glyph.components:
-        point_pen.addComponent(component.base, component.transform)
+        point_pen.addComponent(component.base, component.transform, identifier=component.identifier)
 
 
 def draw_contour_points(contour: Contour, point_pen: Any) -> None:
-    points = contour_points(contour)
-    if not points:
+    slotted = slotted_points(contour)
+    if not slotted:
         return
-    point_pen.beginPath()
-    for pt, segment_type, smooth in points:
-        point_pen.addPoint(pt, segment_type, smooth=smooth)
+    labels = _labels_by_slot(contour, [slot for _, slot in slotted])
+    point_pen.beginPath(identifier=contour.identifier)
+    for ((pt, segment_type, smooth), _slot), (identifier, name) in zip(slotted, labels, strict=True):
+        point_pen.addPoint(pt, segment_type, smooth=smooth, name=name, identifier=identifier)
     point_pen.endPath()
 
 
 def contour_points(contour: Contour) -> list[PenPoint]:
     """The contour as point-pen points: on-curve nodes with their segment types, off-curve handles between."""
+    return [point for point, _slot in slotted_points(contour)]
+
+
+# Where a drawn point comes from: (node index, -1) for a node, (segment index, k) for the k-th point the
+# segment draws before its end node (a handle, or a point of the cubics drawn for a SPLINE_KINDS segment).
+Slot = tuple[int, int]
+
+
+def slotted_points(contour: Contour) -> list[tuple[PenPoint, Slot]]:
+    """``contour_points`` with the slot each point comes from (see ``Slot``)."""
     nodes, segments = contour.nodes, contour.segments
     if not nodes:
         return []
     if _is_implied_start(contour):
-        return [(h, None, False) for h in segments[0].handles]
+        return [((h, None, False), (0, k)) for k, h in enumerate(segments[0].handles)]
     cubics = spline_cubics(contour) if any(s.kind in SPLINE_KINDS for s in segments) else {}
-    flat: list[PenPoint] = []
+    flat: list[tuple[PenPoint, Slot]] = []
     for i, seg in enumerate(segments):
-        end = nodes[(i + 1) % len(nodes)]
+        end_index = (i + 1) % len(nodes)
+        end = nodes[end_index]
         end_smooth = end.type != NodeType.CORNER
         if seg.kind in SPLINE_KINDS:
+            inner: list[PenPoint] = []
             pieces = cubics[i]
             for k, piece in enumerate(pieces):
-                flat += [(_pt(piece[1]), None, False), (_pt(piece[2]), None, False)]
-                last = k == len(pieces) - 1
-                flat.append((end.pos, "curve", end_smooth) if last else (_pt(piece[3]), "curve", True))
+                inner += [(_pt(piece[1]), None, False), (_pt(piece[2]), None, False)]
+                if k < len(pieces) - 1:
+                    inner.append((_pt(piece[3]), "curve", True))
+            flat += [(p, (i, k)) for k, p in enumerate(inner)]
+            flat.append(((end.pos, "curve", end_smooth), (end_index, -1)))
             continue
         _check_handles(seg)
-        flat += [(h, None, False) for h in seg.handles]
-        flat.append((end.pos, _POINT_TYPES[seg.kind], end_smooth))
+        flat += [((h, None, False), (i, k)) for k, h in enumerate(seg.handles)]
+        flat.append(((end.pos, _POINT_TYPES[seg.kind], end_smooth), (end_index, -1)))
     first = nodes[0]
-    if contour.closed:
-        return [flat[-1], *flat[:-1]]
-    return [(first.pos, "move", first.type != NodeType.CORNER), *flat]
+    if not contour.closed:
+        return [((first.pos, "move", first.type != NodeType.CORNER), (0, -1)), *flat]
+    ordered = [flat[-1], *flat[:-1]]
+    lead = 0
+    while lead < min(contour.leading_offcurves, len(ordered) - 1) and ordered[-1 - lead][0][1] is None:
+        lead += 1
+    return ordered[len(ordered) - lead :] + ordered[: len(ordered) - lead]
+
+
+def _labels_by_slot(contour: Contour, slots: list[Slot]) -> list[PointLabel]:
+    """The (identifier, name) to draw each slot with: a node's own, a segment's while it has one per point."""
+    drawn = Counter(i for i, k in slots if k >= 0)
+    labels: list[PointLabel] = []
+    for i, k in slots:
+        if k < 0:
+            node = contour.nodes[i]
+            labels.append((node.identifier, node.name))
+        else:
+            seg_labels = contour.segments[i].point_labels
+            labels.append(seg_labels[k] if len(seg_labels) == drawn[i] else (None, None))
+    return labels
+
+
+def label_points(contour: Contour, labels: Sequence[PointLabel]) -> None:
+    """Give the contour's nodes and segments the (identifier, name) of the points it draws, in drawing
+    order (as read from a .glif whose points it draws); ValueError unless there is one label per point."""
+    slotted = slotted_points(contour)
+    if len(slotted) != len(labels):
+        raise ValueError(f"{len(labels)} point labels for a contour of {len(slotted)} points")
+    inner: dict[int, list[PointLabel]] = {}
+    for (_point, (i, k)), label in zip(slotted, labels, strict=True):
+        if k < 0:
+            contour.nodes[i].identifier, contour.nodes[i].name = label
+        else:
+            inner.setdefault(i, []).append(label)
+    for i, seg in enumerate(contour.segments):
+        got = inner.get(i, [])
+        seg.point_labels = got if any(a is not None or b is not None for a, b in got) else []
 
 
 def spline_cubics(contour: Contour) -> dict[int, list[Any]]:
@@ -142,15 +200,23 @@ def _midpoint(a: Point, b: Point) -> Point:
 
 
 class ModelPointPen(AbstractPointPen):
-    """A point pen that collects what is drawn into it as model contours and components."""
+    """A point pen that collects what is drawn into it as model contours and components, with the
+    identifiers of contours, points and components.
+
+    ``labels`` holds, per contour, the (identifier, name) of its points as drawn, for a reader that puts
+    them on contours of its own that draw the same points (``label_points``).
+    """
 
     def __init__(self) -> None:
         self.contours: list[Contour] = []
         self.components: list[Component] = []
+        self.labels: list[list[PointLabel]] = []
         self._points: list[PenPoint] | None = None
+        self._labels: list[PointLabel] = []
+        self._identifier: str | None = None
 
     def beginPath(self, identifier: str | None = None, **kwargs: Any) -> None:
-        self._points = []
+        self._points, self._labels, self._identifier = [], [], identifier
 
     def addPoint(
         self,
@@ -164,16 +230,24 @@ class ModelPointPen(AbstractPointPen):
         if self._points is None:
             raise ValueError("addPoint outside beginPath/endPath")
         self._points.append(((pt[0], pt[1]), segmentType, bool(smooth)))
+        self._labels.append((identifier, name))
 
     def endPath(self) -> None:
         if self._points is None:
             raise ValueError("endPath without beginPath")
         if self._points:
-            self.contours.append(contour_from_points(self._points))
+            contour = contour_from_points(self._points)
+            contour.identifier = self._identifier
+            if any(a is not None or b is not None for a, b in self._labels):
+                # a curve of more than two handles draws back as several cubics: its labels cannot be placed
+                with contextlib.suppress(ValueError):
+                    label_points(contour, self._labels)
+            self.contours.append(contour)
+            self.labels.append(self._labels)
         self._points = None
 
     def addComponent(self, baseGlyphName: str, transformation: Any, identifier: str | None = None, **kw):
-        self.components.append(Component(baseGlyphName, tuple(transformation)))
+        self.components.append(Component(baseGlyphName, tuple(transformation), identifier))
 
 
 class ModelPen(SegmentToPointPen):
@@ -199,9 +273,10 @@ def contour_from_points(points: Sequence[PenPoint]) -> Contour:
         node = Node(*_midpoint(handles[-1], handles[0]), NodeType.SMOOTH)
         return Contour([node], [Segment(SegmentKind.QUADRATIC, handles)], True, {IMPLIED_NODE: "true"})
     closed = points[0][1] != "move"
+    lead = 0
     if closed:
-        k = next(i for i, (_, t, _) in enumerate(points) if t is not None)
-        points = [*points[k:], *points[:k]]
+        lead = next(i for i, (_, t, _) in enumerate(points) if t is not None)
+        points = [*points[lead:], *points[:lead]]
     nodes = [_node(points[0])]
     segments: list[Segment] = []
     offs: list[Point] = []
@@ -218,7 +293,7 @@ def contour_from_points(points: Sequence[PenPoint]) -> Contour:
         raise ValueError("an open contour ends with off-curve points")
     if closed:
         nodes.pop()  # the loop came back to the first node
-    return Contour(nodes, segments, closed)
+    return Contour(nodes, segments, closed, leading_offcurves=lead)
 
 
 def _node(p: PenPoint) -> Node:

@@ -188,3 +188,46 @@ def test_export_dialog_builds_and_shows_the_validation(qtbot, windows, every_kin
     text = dialog.results.toPlainText()
     assert (tmp_path / f"Out.{fmt}").stat().st_size > 200
     assert text.startswith("Check: ") and f"Wrote {tmp_path / f'Out.{fmt}'}" in text
+
+
+def test_editing_a_glyph_and_saving_keeps_what_the_edit_did_not_touch(
+    qtbot, windows, ui, rich_ufo, ufo_fields
+):
+    """A UFO from another editor (layers, identifiers, anchors, guidelines, libs): one node dragged in the
+    glyph window and the font saved; the .glif differs only in the points moved, nothing else in the UFO."""
+    before = ufo_fields(rich_ufo)
+    window = show(qtbot, fw.load_document(rich_ufo))
+    assert "foreground (edited)" in window.layers_label.text()
+    assert "public.background (1), sketches (1)" in window.layers_label.text()
+    glyph_window = window.open_glyph("a")
+    qtbot.waitExposed(glyph_window)
+    canvas = glyph_window.canvas
+    canvas.snap_to_grid = False
+    ui.drag(canvas, (500, 0), (500, -40))
+    node = canvas.glyph.contours[0].nodes[1]
+    assert node.identifier == "p1" and node.y != 0
+    assert window.save()
+    after = ufo_fields(rich_ufo)
+    assert {k for k in before if before[k] != after[k]} == {"foreground/a"}
+    a_before, a_after = before["foreground/a"], after["foreground/a"]
+    assert {k for k in a_before if a_before[k] != a_after[k]} == {"contours"}
+    (ident, points), *rest = a_after["contours"]
+    assert ident == "c0" and rest == a_before["contours"][1:]
+    changed = [(old, new) for old, new in zip(a_before["contours"][0][1], points, strict=True) if old != new]
+    # the node and the handle that travels with it moved, by the same amount, keeping their identifiers
+    assert [(old[5], new[5], new[1] - old[1]) for old, new in changed] == [
+        ("p1", "p1", node.y),
+        ("h1", "h1", node.y),
+    ]
+
+
+def test_renaming_a_glyph_renames_it_in_the_other_layers_and_undo_restores(qtbot, windows, rich_ufo):
+    window = show(qtbot, fw.load_document(rich_ufo))
+    doc = window.doc
+    from app.commands import RenameGlyph
+
+    doc.undo_stack.push(RenameGlyph(doc, "a", "a.ss01"))
+    assert [sorted(layer.glyphs) for layer in doc.font.layers] == [["a.ss01"], ["b"]]
+    assert doc.font.layers[0].glyphs["a.ss01"].name == "a.ss01"
+    doc.undo_stack.undo()
+    assert [sorted(layer.glyphs) for layer in doc.font.layers] == [["a"], ["b"]]

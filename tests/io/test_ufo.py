@@ -25,21 +25,23 @@ def test_everything_in_the_ufo_reaches_the_model(rich_ufo):
         1400,
     )
     assert info.extra["openTypeOS2WeightClass"] == 700
-    assert info.extra["guidelines"][0] == {"x": 10, "name": "stem"}
+    assert info.extra["guidelines"][0] == {"x": 10, "name": "stem", "identifier": "fg1"}
     assert info.extra["openTypeNameRecords"][0]["string"] == "Designer"
     assert info.extra["openTypeGaspRangeRecords"] == [{"rangeMaxPPEM": 8, "rangeGaspBehavior": [0, 1]}]
     assert info.extra["woffMetadataVendor"] == {"name": "V", "url": "https://example.org"}
-    assert font.glyph_order == ["space", "a", "aacute", "o"]
+    assert font.glyph_order == ["space", "a", "aacute", "o", "a.alt", "notdrawn"]
     assert font.kerning == {("a", "o"): -40, ("public.kern1.round", "a"): 12.5}
     assert font.groups["vowels"] == ["a", "o"]
     assert "sub a o by aacute" in font.features
-    assert font.lib == {"com.example.setting": {"depth": 3, "names": ["x", "y"]}}
+    assert font.lib["com.example.setting"] == {"depth": 3, "names": ["x", "y"]}
+    assert font.lib["public.skipExportGlyphs"] == ["a.alt"] and "public.glyphOrder" not in font.lib
     assert font.images["sketch.png"].startswith(b"\x89PNG")
-    assert font.data == {"com.example/notes.txt": b"hello"}
+    assert font.data == {"com.example/notes.txt": b"hello", "com.example/deep/blob.bin": bytes(range(256))}
 
     a = font.glyphs["a"]
-    assert (a.unicodes, a.width, a.note, a.lib) == ([0x61], 1100, "needs work", {"com.example.flag": True})
-    closed, open_ = a.contours
+    assert (a.unicodes, a.width, a.note) == ([0x61, 0x251], 1100, "needs work")
+    assert a.lib["com.example.flag"] is True and a.lib["public.markColor"] == "1,0,0,1"
+    closed, open_, _starts_off_curve = a.contours
     assert [s.kind for s in closed.segments] == ["line", "cubic", "quadratic", "line"]
     assert closed.nodes[2].type == NodeType.SMOOTH
     assert not open_.closed and open_.nodes[0].pos == (100.5, 800.25)
@@ -49,8 +51,8 @@ def test_everything_in_the_ufo_reaches_the_model(rich_ufo):
         1400,
         "0,0,1,1",
     )
-    assert (a.guidelines[0].y, a.guidelines[0].angle, a.guidelines[0].name) == (250, 0, "bar")
-    assert a.guidelines[0].color == "1,0,0,1"
+    assert [(g.x, g.y, g.angle) for g in a.guidelines] == [(None, 250, None), (120, None, None), (10, 20, 45)]
+    assert (a.guidelines[0].name, a.guidelines[0].color) == ("bar", "1,0,0,1")
     assert a.image.file_name == "sketch.png" and a.image.transform == (2, 0, 0, 2, 10, 20)
     assert a.image.color == "1,0,0,0.5"
     assert [c.base for c in font.glyphs["aacute"].components] == ["a", "o"]
@@ -310,15 +312,6 @@ def test_ufo2_opens_through_ufolib_conversion(tmp_path):
     assert font.info.family_name == "Old" and a.width == 500 and a.unicodes == [0x61]
     assert [(x.name, x.x, x.y) for x in a.anchors] == [("top", 250, 700)] and len(a.contours) == 1
     assert font.groups["public.kern1.a"] == ["a"] and font.kerning == {("public.kern1.a", "a"): -5}
-
-
-def test_other_layers_are_reported_as_not_kept(rich_ufo):
-    source = ufoLib2.Font.open(rich_ufo)
-    source.newLayer("public.background").newGlyph("a")
-    source.save(overwrite=True)
-    warnings: list[str] = []
-    read_font(rich_ufo, warnings)
-    assert warnings == [f"{rich_ufo}: layers other than the default are not kept: public.background"]
 
 
 def test_background_image_opacity_is_kept(rich_ufo, tmp_path):
