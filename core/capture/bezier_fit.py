@@ -143,7 +143,11 @@ def _dense_basis(m: int) -> np.ndarray:
 def distances_to_curve(control: np.ndarray, points: np.ndarray) -> np.ndarray:
     """Distance of each point to the curve (to a dense polyline of it)."""
     m = int(np.clip(len(points) // 2, 24, 64))
-    poly = _dense_basis(m) @ control
+    return distances_to_polyline(_dense_basis(m) @ control, points)
+
+
+def distances_to_polyline(poly: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Distance of each point to an open polyline (m, 2)."""
     a, ab = poly[:-1], np.diff(poly, axis=0)
     ll = np.maximum((ab * ab).sum(axis=1), 1e-12)
     wx = points[:, 0, None] - a[:, 0]

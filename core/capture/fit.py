@@ -17,6 +17,7 @@ import numpy as np
 from core.capture.arclength import cumulative_length, points_at
 from core.capture.bezier_fit import fit_cubic
 from core.capture.conic_fit import circle_nodes, fit_circle, fit_conic_weight
+from core.capture.rational_fit import fit_rational
 from core.capture.smooth import smooth_boundary
 
 SQRT_HALF = 0.5**0.5
@@ -26,7 +27,7 @@ SQRT_HALF = 0.5**0.5
 class Piece:
     """One fitted segment in pixel coordinates: kind, start point, off-curve points, shape parameters."""
 
-    kind: str  # "line", "cubic" or "conic"
+    kind: str  # "line", "cubic", "conic" or "rational_cubic"
     start: np.ndarray
     handles: list[np.ndarray]
     params: dict[str, float]
@@ -40,6 +41,7 @@ class FitSettings:
     smooth_passes: int
     newton_rounds: int
     conics: bool
+    rational: bool = False  # a Sarfraz rational cubic where it replaces two or more cubics (rational_fit)
 
 
 def _unit(v: np.ndarray) -> np.ndarray | None:
@@ -103,7 +105,8 @@ def run_extrema(
     q = points_at(sm, s, total, np.concatenate([s[run] - h, s[run] + h]))
     der = q[len(run) :] - q[: len(run)]
     found: list[tuple[float, int, np.ndarray]] = []
-    arc = np.mod(s[run] - s[run[0]], total)
+    # arc length along the run; a run round the whole loop (one corner, or none) ends at ``total``, not 0
+    arc = np.concatenate([[0.0], np.cumsum(np.mod(np.diff(s[run]), total))])
     length = arc[-1]
     for axis in (0, 1):
         v = der[:, axis]
@@ -200,6 +203,11 @@ def fit_span(
         if conic is not None and conic[1] <= tol:
             apex, _, w = conic
             return [Piece("conic", p0, [apex], {"weight": w}, smooth_start)]
+    if fit.error > tol and settings.rational:
+        rational = fit_rational(pts, fit, d0, d3, settings.newton_rounds + 4, tol)
+        if rational is not None and rational.error <= tol:
+            handles = [rational.control[1], rational.control[2]]
+            return [Piece("rational_cubic", p0, handles, {"v": rational.v, "w": rational.w}, smooth_start)]
     if fit.error <= tol or depth > 12 or len(pts) < 6:
         return [Piece("cubic", p0, [fit.control[1], fit.control[2]], {}, smooth_start)]
     m = min(max(fit.worst, 2), len(pts) - 3)
@@ -301,7 +309,10 @@ def _fit_boundary(
                 for m, d in run_extrema(sm, s, total, run, h)
             ]
     else:
-        run = np.arange(n + 1) % n
+        # start the loop where the tangent is most diagonal: an extremum at the start would be lost
+        tangent = np.roll(sm, -1, axis=0) - np.roll(sm, 1, axis=0)
+        start = int(np.argmax(np.abs(tangent[:, 0] * tangent[:, 1]) / np.maximum((tangent**2).sum(1), 1e-12)))
+        run = (np.arange(n + 1) + start) % n
         ext = run_extrema(sm, s, total, run, h)
         if len(ext) < 2:
             i = int(np.argmin(sm[:, 1]))

@@ -36,6 +36,7 @@ class CaptureOptions:
     fitter: str = "default"  # one of FITTERS
     max_newton_rounds: int = 4
     conics: bool = True  # circular/conic arcs where they beat cubics (a disc becomes four arcs)
+    rational: bool = False  # Sarfraz rational cubics where one replaces two or more cubics
     # placement in font units: em_px pixels per em with the baseline at image row baseline_px; or, when
     # em_px is None, scaled so the ink box is ink_height units tall and placed on the baseline
     units_per_em: int = 1000

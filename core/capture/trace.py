@@ -44,6 +44,7 @@ def settings_for(boundaries: list[Boundary], graded: bool, options: CaptureOptio
         smooth_passes=2 if graded else 8,
         newton_rounds=options.max_newton_rounds,
         conics=options.conics,
+        rational=options.rational,
     )
 
 

@@ -7,6 +7,7 @@ status is 1 if any failed. Files are written to a temporary sibling and moved in
 
 from __future__ import annotations
 
+import argparse
 import os
 import sys
 import tempfile
@@ -36,6 +37,13 @@ def add_arguments(parser) -> None:
         choices=FITTERS,
         default="default",
         help="curve fitter: lines/cubics/conics (default) or A-splines with G1 or G2 joins",
+    )
+    parser.add_argument(
+        "--rational",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="Sarfraz rational cubics where one replaces two or more cubics (default: on for GLIF and "
+        "--font, where the editor keeps their tension; off for SVG, which has no rational form)",
     )
     parser.add_argument("--threshold", choices=("auto", "otsu", "adaptive"), default="auto")
     parser.add_argument("--em-px", type=float, help="pixels per em (default: the ink box sets the size)")
@@ -85,6 +93,7 @@ def _options(args):
     if args.corners:
         kw["corner_method"] = args.corners
     kw["fitter"] = args.fitter
+    kw["rational"] = args.rational if args.rational is not None else bool(args.format == "glif" or args.font)
     if args.em_px is not None:
         kw["em_px"] = args.em_px
     if args.baseline_px is not None:
