@@ -16,6 +16,7 @@ import numpy as np
 
 from core.capture.arclength import cumulative_length, points_at
 from core.capture.bezier_fit import fit_cubic
+from core.capture.boundary import polygon_area
 from core.capture.conic_fit import circle_nodes, fit_circle, fit_conic_weight
 from core.capture.rational_fit import fit_rational
 from core.capture.smooth import smooth_boundary
@@ -67,23 +68,50 @@ def _intersect(c1, d1, c2, d2) -> np.ndarray | None:
     return c1 + t * d1
 
 
-def refine_corner(raw: np.ndarray, s: np.ndarray, total: float, i: int, settings: FitSettings) -> np.ndarray:
-    """Where the straight arms either side of corner i meet (within reach of the detected point)."""
+def refine_corner(
+    raw: np.ndarray,
+    s: np.ndarray,
+    total: float,
+    i: int,
+    settings: FitSettings,
+    room: tuple[float, float] = (np.inf, np.inf),
+) -> np.ndarray:
+    """Where the straight arms either side of corner i meet (within reach of the detected point).
+
+    ``room`` is the arc length to the previous and the next corner: an arm stops short of its neighbour, so
+    the two corners of a serif or a bar end each get their own edge, not the turn beyond it.
+    """
     p = raw[i]
     d = s - s[i]
     ahead = np.mod(d, total)
     behind = np.mod(-d, total)
     near = 0.8 if settings.tolerance >= 0.3 else 0.4
     far = max(2.0 * settings.scale, near + 2.0)
-    a = raw[(ahead > near) & (ahead < far)]
-    b = raw[(behind > near) & (behind < far)]
-    la, lb = _tls_line(a), _tls_line(b)
+
+    def arm(dist: np.ndarray, limit: float) -> np.ndarray:
+        # skip the points the pixel grid cut off at both ends; a short edge keeps more of them
+        for skip in (near, 0.5 * near):
+            pts = raw[(dist > skip) & (dist < min(far, limit - skip))]
+            if len(pts) >= 3:
+                break
+        return pts
+
+    la, lb = _tls_line(arm(ahead, room[1])), _tls_line(arm(behind, room[0]))
     if la is None or lb is None:
         return p
     q = _intersect(la[0], la[1], lb[0], lb[1])
     if q is None or np.hypot(*(q - p)) > max(1.5, 0.6 * settings.scale):
         return p
     return q
+
+
+def corner_room(s: np.ndarray, total: float, corners: np.ndarray) -> list[tuple[float, float]]:
+    """Arc length from each corner (indices ascending) back to the previous one and on to the next."""
+    if len(corners) < 2:
+        return [(np.inf, np.inf)] * len(corners)
+    at = s[np.asarray(corners, int)]
+    gap = np.mod(np.roll(at, -1) - at, total)  # corner k to corner k+1
+    return [(float(gap[k - 1]), float(gap[k])) for k in range(len(at))]
 
 
 def _tangent_at(pts: np.ndarray, s: np.ndarray, total: float, i: int, h: float) -> np.ndarray:
@@ -192,7 +220,16 @@ def fit_span(
     unknowns = (1 if d0 is not None else 2) + (1 if d3 is not None else 2)
     if len(pts) < unknowns + 1:  # too few points to solve: handles a third of the chord along the tangents
         if chord is None or (d0 is None and d3 is None):
-            return [Piece("line", p0, [], {}, smooth_start)]
+            if chord is None or len(pts) == 0:
+                return [Piece("line", p0, [], {}, smooth_start)]
+            # a few points off the chord (a serif's end, a notch a pixel or two across): a polygon vertex
+            # at the farthest one, as the pixels show it, rather than a line that cuts the feature off
+            w = pts - p0
+            m = int(np.argmax(np.abs(w[:, 0] * chord[1] - w[:, 1] * chord[0])))
+            q = pts[m]
+            return fit_span(pts[:m], p0, q, None, None, settings, smooth_start, depth + 1) + fit_span(
+                pts[m + 1 :], q, p3, None, None, settings, False, depth + 1
+            )
         third = float(np.hypot(*(p3 - p0))) / 3.0
         h1 = p0 + third * (d0 if d0 is not None else chord)
         h2 = p3 - third * (d3 if d3 is not None else chord)
@@ -284,7 +321,10 @@ def _fit_boundary(
     if len(corners) == 0 and settings.conics:
         circle = fit_circle(raw)
         if circle is not None and circle[2] <= 1.5 * settings.tolerance:
-            arcs = [Piece("conic", p, [a], {"weight": SQRT_HALF}, True) for p, a in circle_nodes(*circle[:2])]
+            ring = circle_nodes(*circle[:2])
+            if polygon_area(raw) > 0:  # a hole: the arcs run clockwise on screen, as its points do
+                ring = [(ring[-k % 4][0], ring[(-k - 1) % 4][1]) for k in range(4)]
+            arcs = [Piece("conic", p, [a], {"weight": SQRT_HALF}, True) for p, a in ring]
             return arcs, [0] * 4
     sm = smooth_boundary(raw, corners, settings.smooth_passes)
     s, total = cumulative_length(sm)
@@ -292,7 +332,11 @@ def _fit_boundary(
     # nodes: (index, position, tangent or None)
     nodes: list[tuple[int, np.ndarray, np.ndarray | None]] = []
     if len(corners):
-        cpos = [refine_corner(raw, s_raw, total_raw, int(i), settings) for i in corners]
+        room = corner_room(s_raw, total_raw, corners)
+        cpos = [
+            refine_corner(raw, s_raw, total_raw, int(i), settings, r)
+            for i, r in zip(corners, room, strict=True)
+        ]
         for k, i in enumerate(corners):
             nodes.append((int(i), cpos[k], None))
             j = int(corners[(k + 1) % len(corners)])
