@@ -27,26 +27,25 @@ FONT_DIRS = ["/usr/share/fonts/truetype/dejavu", "/usr/share/fonts/dejavu", "/us
 PPEM = 150
 
 
-def render_glyphs(ppem: int) -> list[np.ndarray]:
+def render_glyphs(ppem: int, font: str = "DejaVuSans.ttf", aa: bool = False) -> list[np.ndarray]:
+    """A-Z a-z 0-9 of a DejaVu font, unhinted, black on white with an 8 px margin: binary (FreeType's
+    mono render) or, with ``aa``, 8-bit anti-aliased coverage."""
     import freetype
 
-    path = next(
-        (Path(d) / "DejaVuSans.ttf" for d in FONT_DIRS if (Path(d) / "DejaVuSans.ttf").exists()), None
-    )
+    path = next((Path(d) / font for d in FONT_DIRS if (Path(d) / font).exists()), None)
     if path is None:
-        sys.exit("DejaVuSans.ttf not found (Debian: fonts-dejavu-core)")
+        sys.exit(f"{font} not found (Debian: fonts-dejavu-core)")
     face = freetype.Face(str(path))
     face.set_pixel_sizes(0, ppem)
+    target = freetype.FT_LOAD_TARGET_NORMAL if aa else freetype.FT_LOAD_TARGET_MONO
     images = []
     for ch in string.ascii_uppercase + string.ascii_lowercase + string.digits:
-        face.load_char(
-            ch, freetype.FT_LOAD_NO_HINTING | freetype.FT_LOAD_RENDER | freetype.FT_LOAD_TARGET_MONO
-        )
+        face.load_char(ch, freetype.FT_LOAD_NO_HINTING | freetype.FT_LOAD_RENDER | target)
         bm = face.glyph.bitmap
         rows = np.array(bm.buffer, np.uint8).reshape(bm.rows, bm.pitch)
-        ink = np.unpackbits(rows, axis=1)[:, : bm.width].astype(bool)
+        bits = rows[:, : bm.width] if aa else np.unpackbits(rows, axis=1)[:, : bm.width] * np.uint8(255)
         img = np.full((bm.rows + 16, bm.width + 16), 255, np.uint8)
-        img[8:-8, 8:-8][ink] = 0
+        img[8:-8, 8:-8] = 255 - bits
         images.append(img)
     return images
 

@@ -25,6 +25,8 @@ from core.capture.bezier_fit import CubicFit, distances_to_polyline
 # from here is gradual) and far from the degenerate limits (v, w -> 0: a handle loses its pull; -> inf: the
 # curve collapses onto its control polygon, Sarfraz (3.12)).
 SHAPE_RANGE = (0.3, 30.0)
+# A fit still farther than HOPELESS tolerances from some point after HOPELESS_ROUND rounds is abandoned.
+HOPELESS, HOPELESS_ROUND = 3.0, 3
 
 
 @dataclass(frozen=True, slots=True)
@@ -148,10 +150,13 @@ def fit_rational(
         along_tangent = np.einsum("ij,ij->i", r, tangent)
         return float((along_normal**2).sum() + slide**2 * (along_tangent**2).sum())
 
-    for _ in range(rounds):
+    for k in range(rounds):
         r, normal, tangent, q, den, b = _residuals(control, v, w, pts, t)
-        if float(np.hypot(r[:, 0], r[:, 1]).max()) <= tolerance:
+        worst = float(np.hypot(r[:, 0], r[:, 1]).max())
+        if worst <= tolerance:
             break  # the distance at the points' own parameters bounds the true one: within tolerance
+        if k >= HOPELESS_ROUND and worst > HOPELESS * tolerance:
+            return None  # far off after several rounds: the caller splits instead
         cost = cost_of(r, normal, tangent)
         jac = shape.jacobian(control, v, w, q, den, b)
         n_pts = len(pts)
@@ -163,15 +168,18 @@ def fit_rational(
         for _ in range(6):  # Levenberg-Marquardt: damp until the step lowers the cost
             step = np.linalg.solve(normal_eq + damping * np.diag(np.diag(normal_eq) + 1e-9), -grad)
             c2, v2, w2 = shape.unpack(x + step)
-            t2 = _project(c2, v2, w2, pts, t, 2)
+            t2 = _project(c2, v2, w2, pts, t, 1)
             r2, n2, tg2, *_ = _residuals(c2, v2, w2, pts, t2)
-            if cost_of(r2, n2, tg2) < cost:
+            cost2 = cost_of(r2, n2, tg2)
+            if cost2 < cost:
                 x, damping, t = x + step, max(damping / 4.0, 1e-6), t2
                 control, v, w = c2, v2, w2
                 break
             damping *= 8.0
         else:
             break  # no step lowers the cost: converged
+        if cost2 > 0.999 * cost:
+            break  # stalled
     lo, hi = SHAPE_RANGE
     forward = all(float(xk) > 0 for xk, k in ((x[0], shape.k0), (x[shape.k0], shape.k1)) if k == 1)
     if not (lo <= v <= hi and lo <= w <= hi and forward):
