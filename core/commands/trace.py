@@ -9,11 +9,13 @@ written to a temporary sibling and moved into place, so an interrupted batch lea
 
 from __future__ import annotations
 
+import argparse
 import multiprocessing
 import os
 import signal
 import sys
 import tempfile
+from contextlib import contextmanager
 from functools import partial
 from pathlib import Path
 
@@ -43,6 +45,13 @@ def add_arguments(parser) -> None:
         default="default",
         help="curve fitter: lines/cubics/conics (default) or A-splines with G1 or G2 joins",
     )
+    parser.add_argument(
+        "--rational",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="Sarfraz rational cubics where one replaces two or more cubics (default: on for GLIF and "
+        "--font, where the editor keeps their tension; off for SVG, which has no rational form)",
+    )
     parser.add_argument("--threshold", choices=("auto", "otsu", "adaptive"), default="auto")
     parser.add_argument("--em-px", type=float, help="pixels per em (default: the ink box sets the size)")
     parser.add_argument("--baseline-px", type=float, help="image row of the baseline (with --em-px)")
@@ -54,17 +63,32 @@ def add_arguments(parser) -> None:
     )
 
 
-def write_atomic(path: Path, data: str) -> None:
-    """Write text to a temporary sibling and move it over ``path``: never a half-written file."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+@contextmanager
+def interrupts_held():
+    """Hold Ctrl-C (SIGINT) off for the block; one that came meanwhile is raised just after it."""
+    if not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
     try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+def write_atomic(path: Path, data: str) -> None:
+    """Write text to a temporary sibling and move it over ``path``: never a half-written file, and no
+    temporary left behind by a Ctrl-C (held off from creating the temporary until it is moved)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with interrupts_held():
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as f:
+                f.write(data)
+            os.replace(tmp, path)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
 
 
 class _Progress:
@@ -97,6 +121,7 @@ def _options(args):
     if args.corners:
         kw["corner_method"] = args.corners
     kw["fitter"] = args.fitter
+    kw["rational"] = args.rational if args.rational is not None else bool(args.format == "glif" or args.font)
     if args.em_px is not None:
         kw["em_px"] = args.em_px
     if args.baseline_px is not None:
@@ -161,14 +186,10 @@ def _results(images: list[str], work, jobs: int):
     context = multiprocessing.get_context(
         "fork" if "fork" in multiprocessing.get_all_start_methods() else None
     )
-    mask = hasattr(signal, "pthread_sigmask")
-    if mask:  # a Ctrl-C while the workers start reaches the main process only, once the pool exists
-        old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-    try:
+    with (
+        interrupts_held()
+    ):  # a Ctrl-C while the workers start reaches the main process only, once the pool exists
         pool = context.Pool(jobs, initializer=_worker_start)
-    finally:
-        if mask:
-            signal.pthread_sigmask(signal.SIG_SETMASK, old)
     try:
         yield from pool.imap(work, images)
     except BaseException:  # Ctrl-C, an unexpected error, or the caller stopping early: no worker outlives it
