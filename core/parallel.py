@@ -36,7 +36,7 @@ def _serve(conn, func: Callable[[Any], Any], items: Sequence[Any]) -> None:
 
 
 @contextmanager
-def interrupts_deferred():
+def interrupts_held():
     """Hold Ctrl-C (SIGINT) back until the block ends, then deliver it: for work that a KeyboardInterrupt
     must not cut in half, such as importing a module or forking a worker."""
     if not _MASK:
@@ -52,7 +52,7 @@ def interrupts_deferred():
 def _start(context, func, items):
     """A forked worker and the parent's end of its pipe (the worker starts with SIGINT blocked)."""
     mine, theirs = context.Pipe()
-    with interrupts_deferred():
+    with interrupts_held():
         process = context.Process(target=_serve, args=(theirs, func, items), daemon=True)
         process.start()
     theirs.close()

@@ -9,6 +9,7 @@ written to a temporary sibling and moved into place, so an interrupted batch lea
 
 from __future__ import annotations
 
+import argparse
 import os
 import sys
 import tempfile
@@ -17,7 +18,7 @@ from pathlib import Path
 
 from core.capture.options import FITTERS
 from core.errors import GlyphsmithError
-from core.parallel import interrupts_deferred, ordered_map
+from core.parallel import interrupts_held, ordered_map
 
 HELP = "trace bitmap images (PNG, JPEG, BMP, TIFF, WebP) into glyph outlines"
 MIN_PARALLEL = 8  # images: below this a pool's start-up costs more than it saves
@@ -42,6 +43,13 @@ def add_arguments(parser) -> None:
         default="default",
         help="curve fitter: lines/cubics/conics (default) or A-splines with G1 or G2 joins",
     )
+    parser.add_argument(
+        "--rational",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="Sarfraz rational cubics where one replaces two or more cubics (default: on for GLIF and "
+        "--font, where the editor keeps their tension; off for SVG, which has no rational form)",
+    )
     parser.add_argument("--threshold", choices=("auto", "otsu", "adaptive"), default="auto")
     parser.add_argument("--em-px", type=float, help="pixels per em (default: the ink box sets the size)")
     parser.add_argument("--baseline-px", type=float, help="image row of the baseline (with --em-px)")
@@ -54,16 +62,18 @@ def add_arguments(parser) -> None:
 
 
 def write_atomic(path: Path, data: str) -> None:
-    """Write text to a temporary sibling and move it over ``path``: never a half-written file."""
+    """Write text to a temporary sibling and move it over ``path``: never a half-written file, and no
+    temporary left behind by a Ctrl-C (held off from creating the temporary until it is moved)."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    with interrupts_held():
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as f:
+                f.write(data)
+            os.replace(tmp, path)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
 
 
 class _Progress:
@@ -96,6 +106,7 @@ def _options(args):
     if args.corners:
         kw["corner_method"] = args.corners
     kw["fitter"] = args.fitter
+    kw["rational"] = args.rational if args.rational is not None else bool(args.format == "glif" or args.font)
     if args.em_px is not None:
         kw["em_px"] = args.em_px
     if args.baseline_px is not None:
@@ -149,7 +160,7 @@ def _lost(image: str):
 
 
 def run(args) -> int:
-    with interrupts_deferred():  # a Ctrl-C now stops the command cleanly once the imports are done
+    with interrupts_held():  # a Ctrl-C now stops the command cleanly once the imports are done
         import core.capture.svg
         import core.capture.trace  # noqa: F401  (imported before the workers fork, so they need not)
 
