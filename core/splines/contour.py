@@ -46,6 +46,13 @@ def build_contour(contour: Contour) -> list:
     return [_curve(s.kind, segment_controls(p, data, i), i) for i, s in enumerate(contour.segments)]
 
 
+def _inputs(contour: Contour, i: int) -> tuple:
+    """Everything a fixed segment's curve is made from: its end nodes, handles and parameters."""
+    seg = contour.segments[i]
+    a, b = contour.nodes[i], contour.nodes[(i + 1) % len(contour.nodes)]
+    return (a.x, a.y, b.x, b.y, tuple(map(tuple, seg.handles)), tuple(sorted(seg.params.items())))
+
+
 class SplineContour:
     """A contour's curves kept up to date while nodes move.
 
@@ -69,6 +76,11 @@ class SplineContour:
         self._fit: Fit = fit(contour, self._plan, self._f)
         self._kinds = [s.kind for s in contour.segments]
         self._curves: list = [None] * len(self._kinds)
+        self._made_from = {
+            i: _inputs(contour, i)
+            for i, c in enumerate(self._fit.controls)
+            if c is not None and not isinstance(c, tuple)
+        }
         self._size = float(np.ptp(self._f, axis=0).max())
 
     @property
@@ -97,8 +109,11 @@ class SplineContour:
             changed.extend(rp.segments[diff].tolist())
         for i in self._plan.fixed + self._plan.arcs:
             a, b = old.controls[i], new.controls[i]
-            if not isinstance(a, tuple):
-                changed.append(i)  # a curve built elsewhere: always refreshed
+            if not isinstance(a, tuple):  # a curve object (TrueType run, A-spline): compare what made it
+                key = _inputs(self.contour, i)
+                if key != self._made_from.get(i):
+                    self._made_from[i] = key
+                    changed.append(i)
             elif not np.array_equal(a[0], b[0]) or not (a[1] is b[1] or np.array_equal(a[1], b[1])):
                 changed.append(i)
         changed.sort()

@@ -164,3 +164,27 @@ def test_run_clamps_the_neighbouring_scheme_segments():
     contour.nodes[1].x = 420.0
     assert 0 in live.update([1])
     np.testing.assert_allclose(live.curves[0].end, (420.0, 0.0))
+
+
+def test_moving_a_node_refits_only_the_runs_that_touch_it(dejavu):
+    """A drag on an imported glyph rebuilds the TrueType runs at the moved node, not every run of the
+    contour; a run whose handle moves is rebuilt and drawn through its new handle."""
+    font, _ = dejavu
+    contour = max(font.glyphs["g"].contours, key=lambda c: len(c.nodes))
+    n = len(contour.nodes)
+    live = SplineContour(contour)
+    runs = [i for i, s in enumerate(contour.segments) if len(s.handles) > 1]
+    k = next(
+        i for i in runs if (i + 3) % n not in runs and (i - 2) % n not in runs
+    )  # a run away from node k+3
+    far = (k + 3) % n
+    contour.nodes[far].x += 7.0
+    changed = live.update([far])
+    assert set(changed) <= {(far - 1) % n, far} and k not in changed
+    (hx, hy) = contour.segments[k].handles[0]
+    contour.segments[k].handles[0] = (hx + 30.0, hy)
+    assert k in live.update([k, (k + 1) % n])
+    expected = build_contour(contour)[k]
+    np.testing.assert_allclose(
+        live.curves[k].point(np.linspace(0, 1, 9)), expected.point(np.linspace(0, 1, 9))
+    )
