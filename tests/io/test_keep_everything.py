@@ -156,3 +156,15 @@ def test_export_builds_the_default_layer_only(rich_ufo, tmp_path):
         0,
         900,
     )  # x from 0 to 900: the default layer's "a", not the background's (10..20, 10..30)
+
+
+def test_export_leaves_out_skip_export_glyphs_and_draws_them_into_their_users(rich_ufo, tmp_path):
+    font = read_font(rich_ufo)
+    font.lib["public.skipExportGlyphs"] = ["a.alt", "o"]
+    font.features = ""  # its liga names "o", which the font no longer has
+    report = build_font(font, tmp_path / "Rich.ttf", "ttf")
+    built = TTFont(tmp_path / "Rich.ttf")
+    assert {"a.alt", "o"}.isdisjoint(built.getGlyphOrder()) and 0x6F not in built.getBestCmap()
+    aacute = built["glyf"]["aacute"]
+    assert not aacute.isComposite() and aacute.numberOfContours >= 3  # "a" with "o" drawn in, not referenced
+    assert report.glyph_count == len(built.getGlyphOrder())

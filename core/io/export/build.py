@@ -30,6 +30,8 @@ from core.model import Contour, Font, Glyph, Node, Segment
 from core.model.pens import CUBIC_MAX_ERROR
 
 FORMATS = ("otf", "ttf", "woff2")
+# Font lib key listing glyphs the binary font leaves out (UFO 3 public lib key, as ufo2ft honours it).
+SKIP_EXPORT_KEY = "public.skipExportGlyphs"
 # Default cu2qu error for TrueType outlines, in font units per 1000 units per em.
 DEFAULT_MAX_ERROR = 1.0
 
@@ -94,6 +96,14 @@ def with_required_glyphs(font: Font, m: tables.Metrics, warn) -> tuple[dict[str,
             order.append("space")
         glyphs["space"] = space
     return glyphs, order
+
+
+def skipped_glyphs(font: Font, glyphs: Mapping[str, Glyph]) -> set[str]:
+    """The glyphs that ``public.skipExportGlyphs`` keeps out of the binary font (never ``.notdef``)."""
+    listed = font.lib.get(SKIP_EXPORT_KEY, [])
+    if not isinstance(listed, list | tuple):
+        return set()
+    return {name for name in listed if name in glyphs and name != ".notdef"}
 
 
 def valid_components(glyphs: Mapping[str, Glyph], warn) -> dict[str, Glyph]:
@@ -258,7 +268,8 @@ def compile_font(
     coordinates adds at most sqrt(2)/2; the report's ``error_bound`` is the sum. ``include_dir`` is where
     relative ``include()`` paths of the features resolve (``core.io.features_folder`` of the source).
     Problems in the data (degenerate contours, duplicate code points, missing info) become warnings naming
-    the glyph.
+    the glyph. Only the default layer (``font.glyphs``) is built; glyphs listed in the font lib's
+    ``public.skipExportGlyphs`` are left out, drawn into the glyphs that use them as components.
     """
     fmt = format.lower()
     if fmt not in FORMATS:
@@ -275,14 +286,22 @@ def compile_font(
 
     glyphs, order = with_required_glyphs(font, m, warn)
     glyphs = valid_components(glyphs, lambda name, message: warn(f"glyph {name!r}: {message}"))
+    skipped = skipped_glyphs(font, glyphs)
+    order = [name for name in order if name not in skipped]
     cmap = character_map(glyphs, order, warn)
 
     fb = FontBuilder(m.units_per_em, isTTF=truetype)
     fb.setupGlyphOrder(order)
     fb.setupCharacterMap(cmap)
     advances = {name: _advance(glyphs[name], warn) for name in order}
-    glyph_set = ModelGlyphSet(glyphs)
-    options = {"truetype": truetype, "max_error": max_error, "keep_overlaps": keep_overlaps, "warn": warn}
+    glyph_set = ModelGlyphSet(glyphs)  # skipped glyphs too: components based on them are drawn in
+    options = {
+        "truetype": truetype,
+        "max_error": max_error,
+        "keep_overlaps": keep_overlaps,
+        "warn": warn,
+        "decompose": skipped,
+    }
     outlines = {name: _rounded(glyph_outline(glyphs[name], glyph_set, **options)) for name in order}
     for name, outline in outlines.items():
         _check_range(name, outline)

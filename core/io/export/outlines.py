@@ -17,7 +17,7 @@ any point of the outline by at most sqrt(2)/2 units; ``ROUNDING_ERROR`` states t
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Collection, Mapping
 from dataclasses import dataclass, field
 
 import pathops
@@ -222,16 +222,18 @@ def _fits_f2dot14(transform: Transform) -> bool:
     return all(-2.0 <= v < 2.0 for v in transform[:4])
 
 
-def _stays_composite(glyph: Glyph, glyph_set: ModelGlyphSet, *, truetype: bool, keep_overlaps: bool) -> bool:
+def _stays_composite(
+    glyph: Glyph, glyph_set: ModelGlyphSet, *, truetype: bool, keep_overlaps: bool, decompose: Collection[str]
+) -> bool:
     """Whether a TrueType glyph keeps its components as references rather than being decomposed.
 
-    Only glyphs made of components alone, unflipped (a flip would reverse the contours' direction) and
-    with transforms that fit F2Dot14; unless overlaps are kept, the components' control boxes must also be
-    disjoint (not even touching), so that there is no overlap or shared edge a reference would hide from
-    overlap removal.
+    Only glyphs made of components alone, none of them based on a glyph in ``decompose``, unflipped (a flip
+    would reverse the contours' direction) and with transforms that fit F2Dot14; unless overlaps are kept,
+    the components' control boxes must also be disjoint (not even touching), so that there is no overlap or
+    shared edge a reference would hide from overlap removal.
     """
     comps = glyph.components
-    if not (truetype and comps and not glyph.contours):
+    if not (truetype and comps and not glyph.contours) or any(c.base in decompose for c in comps):
         return False
     if not all(_fits_f2dot14(c.transform) and not _is_flipped(c.transform) for c in comps):
         return False
@@ -253,12 +255,17 @@ def glyph_outline(
     max_error: float,
     keep_overlaps: bool,
     warn: Callable[[str], None],
+    decompose: Collection[str] = (),
 ) -> Outline:
     """The glyph's outline for a CFF (``truetype=False``) or glyf table; ``glyph_set`` resolves components.
 
-    Components must already be valid (bases exist, no cycles): see ``build.valid_components``.
+    Components must already be valid (bases exist, no cycles): see ``build.valid_components``. Components
+    based on a glyph in ``decompose`` (one that is not exported) are always drawn in as outlines.
     """
-    if _stays_composite(glyph, glyph_set, truetype=truetype, keep_overlaps=keep_overlaps):
+    stays = _stays_composite(
+        glyph, glyph_set, truetype=truetype, keep_overlaps=keep_overlaps, decompose=decompose
+    )
+    if stays:
         return Outline(components=[(c.base, tuple(c.transform)) for c in glyph.components])
     rec = DecomposingRecordingPen(glyph_set)
     draw_glyph(glyph, rec)
