@@ -19,6 +19,7 @@ from core.capture.bezier_fit import fit_cubic
 from core.capture.boundary import polygon_area
 from core.capture.conic_fit import circle_nodes, fit_circle, fit_conic_weight
 from core.capture.rational_fit import fit_rational
+from core.capture.small_fits import parabola, tls_line
 from core.capture.smooth import smooth_boundary
 
 SQRT_HALF = 0.5**0.5
@@ -48,15 +49,6 @@ class FitSettings:
 def _unit(v: np.ndarray) -> np.ndarray | None:
     n = float(np.hypot(v[0], v[1]))
     return v / n if n > 1e-9 else None
-
-
-def _tls_line(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
-    """Total least-squares line (centroid, unit direction) of at least two points."""
-    if len(pts) < 2:
-        return None
-    c = pts.mean(axis=0)
-    _, _, vt = np.linalg.svd(pts - c, full_matrices=False)
-    return c, vt[0]
 
 
 def _intersect(c1, d1, c2, d2) -> np.ndarray | None:
@@ -96,7 +88,7 @@ def refine_corner(
                 break
         return pts
 
-    la, lb = _tls_line(arm(ahead, room[1])), _tls_line(arm(behind, room[0]))
+    la, lb = tls_line(arm(ahead, room[1])), tls_line(arm(behind, room[0]))
     if la is None or lb is None:
         return p
     q = _intersect(la[0], la[1], lb[0], lb[1])
@@ -182,7 +174,7 @@ def extremum_position(raw: np.ndarray, s: np.ndarray, total: float, i: int, tang
     v = pts[:, across]
     if len(pts) < 5 or np.ptp(u) < 1.0:
         return raw[i].copy()
-    c2, c1, c0 = np.polyfit(u, v, 2)
+    c0, c1, c2 = parabola(u, v).tolist()
     uv = -c1 / (2 * c2) if abs(c2) > 1e-9 else 0.0
     if abs(uv) > 0.5 * w:
         uv = 0.0

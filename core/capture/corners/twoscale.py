@@ -14,6 +14,7 @@ import numpy as np
 
 from core.capture.arclength import cumulative_length, points_at
 from core.capture.corners.base import Corners, make_corners
+from core.capture.small_fits import line_rms, parabola
 
 
 def chord_angle(points: np.ndarray, s: np.ndarray, total: float, a: float) -> np.ndarray:
@@ -40,11 +41,6 @@ def corner_strength(points: np.ndarray, scale: float) -> np.ndarray:
     return np.degrees(np.where(phi * t1 > 0, np.minimum(np.abs(phi), np.abs(t1)), 0.0))
 
 
-def _line_rms(pts: np.ndarray) -> float:
-    c = pts - pts.mean(axis=0)
-    return float(np.sqrt(np.linalg.eigvalsh(c.T @ c)[0] / len(pts)))
-
-
 def smooth_explains(
     points: np.ndarray, s: np.ndarray, total: float, i: int, reach: float, tol: float
 ) -> bool:
@@ -62,10 +58,10 @@ def smooth_explains(
         return False
     u = d[near] / reach
     v = np.column_stack([np.ones_like(u), u, u * u])
-    coef, *_ = np.linalg.lstsq(v, points[near], rcond=None)
+    coef = parabola(u, points[near])
     smooth = float(np.sqrt(((v @ coef - points[near]) ** 2).sum(axis=1).mean()))
     nb, na = before.sum(), after.sum()
-    corner = np.sqrt((nb * _line_rms(points[before]) ** 2 + na * _line_rms(points[after]) ** 2) / (nb + na))
+    corner = np.sqrt((nb * line_rms(points[before]) ** 2 + na * line_rms(points[after]) ** 2) / (nb + na))
     return smooth <= max(0.35 * tol, 1.25 * corner)
 
 

@@ -1,0 +1,54 @@
+"""Least-squares fits of a handful of points in closed form, for the inner loops of capture stages.
+
+numpy.linalg's SVD-based solvers cost tens of microseconds a call whatever the size; these fits are a few
+sums: a total least-squares line from the eigen-decomposition of the 2 x 2 scatter matrix, a parabola from
+its 3 x 3 normal equations (abscissae scaled to [-1, 1] first, which keeps them well conditioned).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def _scatter(pts: np.ndarray) -> tuple[np.ndarray, float, float, float]:
+    """Centroid and the entries (xx, xy, yy) of the scatter matrix about it."""
+    c = pts.mean(axis=0)
+    dx, dy = pts[:, 0] - c[0], pts[:, 1] - c[1]
+    return c, float(dx @ dx), float(dx @ dy), float(dy @ dy)
+
+
+def tls_line(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """Total least-squares line (centroid, unit direction) of at least two points."""
+    if len(pts) < 2:
+        return None
+    c, a, b, d = _scatter(pts)
+    big = 0.5 * (a + d) + math.hypot(0.5 * (a - d), b)  # the larger eigenvalue
+    # its eigenvector, from whichever row of (S - big I) is the better conditioned
+    v = (big - d, b) if a >= d else (b, big - a)
+    n = math.hypot(*v)
+    return c, (np.array([v[0] / n, v[1] / n]) if n > 0 else np.array([1.0, 0.0]))
+
+
+def line_rms(pts: np.ndarray) -> float:
+    """Root-mean-square distance of the points to their total least-squares line."""
+    _, a, b, d = _scatter(pts)
+    small = max(0.5 * (a + d) - math.hypot(0.5 * (a - d), b), 0.0)  # the smaller eigenvalue
+    return math.sqrt(small / len(pts))
+
+
+def parabola(u: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """Least-squares coefficients (c0, c1, c2) of values ~ c0 + c1 u + c2 u^2, per column of values (at
+    least three distinct u)."""
+    scale = float(np.abs(u).max()) or 1.0
+    x = u / scale
+    x2 = x * x
+    m = [len(x), float(x.sum()), float(x2.sum()), float(x2 @ x), float(x2 @ x2)]
+    gram = np.array([m[0:3], m[1:4], m[2:5]])
+    rhs = np.array([values.sum(axis=0), x @ values, x2 @ values])
+    try:
+        coef = np.linalg.solve(gram, rhs)
+    except np.linalg.LinAlgError:
+        coef = np.linalg.lstsq(np.column_stack([np.ones_like(x), x, x2]), values, rcond=None)[0]
+    return coef / np.array([1.0, scale, scale * scale]).reshape((3,) + (1,) * (coef.ndim - 1))
