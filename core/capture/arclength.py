@@ -7,9 +7,13 @@ import numpy as np
 
 def cumulative_length(points: np.ndarray, closed: bool = True) -> tuple[np.ndarray, float]:
     """Arc length at each point (starting at 0) and the total length (closing edge included if closed)."""
-    nxt = np.roll(points, -1, axis=0) if closed else points[1:]
-    steps = np.hypot(*(nxt - points[: len(nxt)]).T)
-    s = np.concatenate([[0.0], np.cumsum(steps)])
+    d = np.empty((max(len(points) - (0 if closed else 1), 0), 2))
+    np.subtract(points[1:], points[:-1], out=d[: max(len(points) - 1, 0)])
+    if closed and len(points):
+        np.subtract(points[0], points[-1], out=d[-1])
+    s = np.empty(len(d) + 1)
+    s[0] = 0.0
+    np.cumsum(np.hypot(d[:, 0], d[:, 1]), out=s[1:])
     return s[: len(points)], float(s[-1])
 
 

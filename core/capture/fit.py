@@ -10,6 +10,7 @@ every piece is within tolerance. A boundary with no corners that a circle fits b
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -47,7 +48,7 @@ class FitSettings:
 
 
 def _unit(v: np.ndarray) -> np.ndarray | None:
-    n = float(np.hypot(v[0], v[1]))
+    n = math.hypot(v[0], v[1])
     return v / n if n > 1e-9 else None
 
 

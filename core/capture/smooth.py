@@ -17,7 +17,11 @@ def smooth_boundary(points: np.ndarray, corners: np.ndarray, passes: int) -> np.
     fixed = np.zeros(len(p), bool)
     fixed[np.asarray(corners, int)] = True
     keep = p[fixed]
+    around = np.empty_like(p)  # p[i - 1] + p[i + 1], wrapping
     for _ in range(passes):
-        p = 0.5 * p + 0.25 * (np.roll(p, 1, axis=0) + np.roll(p, -1, axis=0))
+        np.add(p[:-2], p[2:], out=around[1:-1])
+        np.add(p[-1], p[1], out=around[0])
+        np.add(p[-2], p[0], out=around[-1])
+        p = 0.5 * p + 0.25 * around
         p[fixed] = keep
     return p
