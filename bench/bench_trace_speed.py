@@ -1,15 +1,22 @@
-"""Trace speed at 150 ppem: median ms per glyph, and where the time goes, stage by stage.
+"""Trace speed at 150 ppem: ms per glyph, and where the time goes.
 
 Glyphs A-Z a-z 0-9 of DejaVu Sans rendered by FreeType (binary, unhinted, 8 px margin, as the trace
-benchmark renders them), traced in one process. Prints the median over glyphs of the whole pipeline and
-of each stage (load from an array, binarize, boundary, corners, fit + structure, SVG text), in CPU time of
-this process (the machine may be shared; wall time is printed beside it).
+benchmark renders them). In one process: the median over glyphs of the whole pipeline and of each stage
+(load from an array, binarize, boundary, corners, fit + structure, SVG text), in CPU time of this process
+(the machine may be shared; wall time is printed beside it). Then the batch as the trace benchmark runs it,
+one ``glyphsmith trace`` command for the 62 PNGs, with ``--jobs 1`` and with the default worker count: wall
+and CPU (user + system of the command and its workers) ms per glyph, fastest of three runs, beside the
+start-up (interpreter and imports) that each command pays once. The workers lower the wall time, not the CPU.
 """
 
 from __future__ import annotations
 
+import os
+import resource
 import string
+import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -79,6 +86,41 @@ def trace_timed(image: np.ndarray, times: dict[str, list[float]]) -> None:
 STAGES = ["load", "binarize", "boundary", "corners", "fit", "svg"]
 
 
+def timed_run(command: list[str]) -> tuple[float, float]:
+    """Wall and CPU (user + system of the command and everything it waited for) seconds of one run."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    wall = time.perf_counter()
+    subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
+    wall = time.perf_counter() - wall
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+
+def batch_figures(images: list[np.ndarray], repeat: int = 3) -> None:
+    """The CLI batch: wall and CPU ms per glyph with one process and with the default workers."""
+    import cv2
+
+    glyphsmith = Path(sys.executable).with_name("glyphsmith")
+    start = [sys.executable, "-c", "import core.commands.trace, core.capture.trace, core.capture.svg"]
+    with tempfile.TemporaryDirectory() as tmp:
+        paths = []
+        for k, img in enumerate(images):
+            paths.append(os.path.join(tmp, f"g{k:02d}.png"))
+            cv2.imwrite(paths[-1], img)
+        trace = [str(glyphsmith), "trace", *paths, "--out-dir", os.path.join(tmp, "out"), "--format", "svg"]
+        rows = [("start-up (interpreter + imports, once per command)", start, 1)]
+        rows += [("batch, --jobs 1", [*trace, "--jobs", "1"], len(images))]
+        rows += [(f"batch, default (--jobs {os.cpu_count()} here)", trace, len(images))]
+        print(f"glyphsmith trace on the {len(images)} PNGs, fastest of {repeat} runs (wall / CPU):")
+        for label, command, per in rows:
+            runs = [timed_run(command) for _ in range(repeat)]
+            wall, cpu = min(runs)
+            unit = "ms/glyph" if per > 1 else "ms"
+            print(f"  {label:52s} {1000 * wall / per:6.2f} / {1000 * cpu / per:6.2f} {unit}")
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    print(f"  (load average {load:.2f} on {os.cpu_count()} CPUs during the runs)")
+
+
 def main() -> int:
     images = render_glyphs(PPEM)
     times: dict[str, list[float]] = {k: [] for k in [*STAGES, "total", "wall"]}
@@ -89,11 +131,13 @@ def main() -> int:
     print(f"trace speed, DejaVu Sans A-Za-z0-9 at {PPEM} ppem, {len(images)} glyphs, binary render")
     total, wall = np.median(times["total"]), np.median(times["wall"])
     print(
-        f"  median {total:.2f} CPU ms/glyph (mean {np.mean(times['total']):.2f}; wall median {wall:.2f} ms)"
+        f"  in one process: median {total:.2f} CPU ms/glyph (mean {np.mean(times['total']):.2f}; "
+        f"wall median {wall:.2f} ms)"
     )
     for name in STAGES:
         share = 100 * sum(times[name]) / sum(times["total"])
         print(f"  {name:9s} median {np.median(times[name]):7.2f} ms   {share:5.1f}% of the time")
+    batch_figures(images)
     return 0
 
 
