@@ -80,13 +80,13 @@ def _handle_length(value: float, chord: float) -> float:
     return value if 0.0 < value < 2.0 * chord else chord / 3.0
 
 
-def _solve(powers: np.ndarray, ones_pts: np.ndarray, p0, p3, d0, d3) -> np.ndarray:
+def _solve(powers: np.ndarray, ones_pts: np.ndarray, p0, p3, d0, d3, chord: float) -> np.ndarray:
     """Control polygon minimising sum |Q(t_i) - p_i|^2 with the given end constraints.
 
     ``powers`` are the rows t^0..t^6 of the points' parameters, ``ones_pts`` the points with a column of
     ones before them (n, 3); p0, p3 are (x, y) tuples, d0 and d3 the directions of travel at the ends (unit
-    (x, y) tuples) or None for a free handle. One product gives every sum the normal equations need (the
-    power sums and moments); the 2 x 2 algebra is plain floats.
+    (x, y) tuples) or None for a free handle; ``chord`` is |p3 - p0|. One product gives every sum the normal
+    equations need (the power sums and moments); the 2 x 2 algebra is plain floats.
     """
     sums = powers @ ones_pts
     g10, g11, g12, g13, g20, g22, g23 = (_GRAM @ sums[:, 0]).tolist()  # Gram rows of b1, b2
@@ -97,7 +97,6 @@ def _solve(powers: np.ndarray, ones_pts: np.ndarray, p0, p3, d0, d3) -> np.ndarr
     (x0, y0), (x3, y3) = p0, p3
     r1x, r1y = c1x - v1 * x0 - u1 * x3, c1y - v1 * y0 - u1 * y3  # b1 . (p - ends), b2 . (p - ends)
     r2x, r2y = c2x - v2 * x0 - u2 * x3, c2y - v2 * y0 - u2 * y3
-    chord = float(np.hypot(x3 - x0, y3 - y0))
     # normal equations g11 V1 + g12 V2 = r1, g12 V1 + g22 V2 = r2, V = a handle (free) or its length times
     # its direction (fixed; the equation then projected on that direction)
     det_g = g11 * g22 - g12 * g12
@@ -148,17 +147,19 @@ def _solve_singular(g, rb, p0, p3, d0, d3, chord) -> np.ndarray:
     return np.array([p0, p1, p2, p3])
 
 
-def _newton_and_error(ctrl: np.ndarray, pts_t: np.ndarray, t: np.ndarray, powers: np.ndarray):
-    """Distance of every point to the curve at its parameter, and the parameters after one Newton step.
+def _residuals(ctrl: np.ndarray, pts_t: np.ndarray, powers: np.ndarray):
+    """Rows (Q - p, Q', Q'') at every point's parameter (x and y each): ``pts_t`` are the points as rows x
+    and y (2, n), ``powers`` the rows t^0..t^3 (and more) of their parameters."""
+    (qx, qy, dx, dy, ex, ey) = (_VALUES @ ctrl).reshape(4, 6).T @ powers[:4]
+    return qx - pts_t[0], qy - pts_t[1], dx, dy, ex, ey
 
-    ``pts_t`` are the points as rows x and y (2, n)."""
-    (qx, qy, dx, dy, ex, ey) = (_VALUES @ ctrl).reshape(4, 6).T @ powers[:4]  # Q, Q', Q'' at every point
-    qx, qy = qx - pts_t[0], qy - pts_t[1]
+
+def _newton_step(t: np.ndarray, qx, qy, dx, dy, ex, ey) -> np.ndarray:
+    """The parameters after one Newton step on (Q(t) - p) . Q'(t) = 0, kept in [0, 1] and in order."""
     num = qx * dx + qy * dy
     den = dx * dx + dy * dy + qx * ex + qy * ey
     step = num / np.where(np.abs(den) > 1e-12, den, np.inf)  # no step where the derivative vanishes
-    out = np.minimum(np.maximum(t - step, 0.0), 1.0)
-    return np.hypot(qx, qy), np.maximum.accumulate(out)
+    return np.maximum.accumulate(np.minimum(np.maximum(t - step, 0.0), 1.0))
 
 
 @lru_cache(maxsize=64)
@@ -222,27 +223,30 @@ def fit_cubic(points, p0, p3, d0=None, d3=None, rounds: int = 4, tolerance: floa
     p0 = (0.0, 0.0)
     d0 = None if d0 is None else (float(d0[0]), float(d0[1]))
     d3 = None if d3 is None else (float(d3[0]), float(d3[1]))
+    chord = float(np.hypot(p3[0], p3[1]))
     if len(pts) == 0:
-        ctrl = _solve(np.zeros((7, 0)), np.zeros((0, 3)), p0, p3, d0, d3)
+        ctrl = _solve(np.zeros((7, 0)), np.zeros((0, 3)), p0, p3, d0, d3, chord)
         return CubicFit(ctrl + origin, 0.0, 0, np.zeros(0))
     pts_t = np.ascontiguousarray(pts.T)
     ones_pts = np.column_stack([np.ones(len(pts)), pts])
     t = chord_parameters(np.vstack([p0, pts, p3]))[1:-1]
-    best, best_err = None, None
-    for _ in range(rounds + 1):
+    best = None  # (control, error, worst, t, distances) of the best round
+    for k in range(rounds + 1):
         powers = _powers(t)
-        ctrl = _solve(powers, ones_pts, p0, p3, d0, d3)
+        ctrl = _solve(powers, ones_pts, p0, p3, d0, d3, chord)
         # the distance at the point's own parameter bounds the true distance from above: cheap and enough
         # to accept; the true distance is measured once, for the best fit, when that bound is too high
-        err, t_next = _newton_and_error(ctrl, pts_t, t, powers)
+        rows = _residuals(ctrl, pts_t, powers)
+        err = np.hypot(rows[0], rows[1])
         worst = int(np.argmax(err))
-        if best is None or err[worst] < best.error:
-            best, best_err = CubicFit(ctrl, float(err[worst]), worst, t), err
-        if best.error <= tolerance or (tolerance > 0 and best.error > 4.0 * tolerance):
+        if best is None or err[worst] < best[1]:
+            best = (ctrl, float(err[worst]), worst, t, err)
+        if best[1] <= tolerance or (tolerance > 0 and best[1] > 4.0 * tolerance):
             break  # good enough; or hopeless: the caller splits, refining the parameters would not rescue it
-        t = t_next
+        if k < rounds:
+            t = _newton_step(t, *rows)
     else:
-        if not (tolerance > 0 and best.error > 2.5 * tolerance):
-            error, worst = _worst_distance(best.control, pts, best_err)
-            best = CubicFit(best.control, error, worst, best.t)
-    return CubicFit(best.control + origin, best.error, best.worst, best.t)
+        if not (tolerance > 0 and best[1] > 2.5 * tolerance):
+            error, worst = _worst_distance(best[0], pts, best[4])
+            best = (best[0], error, worst, best[3], best[4])
+    return CubicFit(best[0] + origin, best[1], best[2], best[3])
