@@ -137,7 +137,7 @@ def run_extrema(
             continue
         flips = nz[1:][sign[nz[1:]] != sign[nz[:-1]]]
         prev = nz[:-1][sign[nz[1:]] != sign[nz[:-1]]]
-        pos = 0.5 * (arc[flips] + arc[prev])
+        pos = (0.5 * (arc[flips] + arc[prev])).tolist()
         # clusters of flips closer than 2h
         k = 0
         while k < len(pos):

@@ -172,6 +172,10 @@ def run(args) -> int:
     out_dir = Path(args.out_dir)
     work = partial(trace_file, options=options, fmt=args.format, for_font=bool(args.font))
     jobs = job_count(args.jobs, len(args.images))
+    if jobs > 1:  # the batch is split among processes: OpenCV's own threads would only compete with them
+        import cv2
+
+        cv2.setNumThreads(1)
     results = ordered_map(work, args.images, jobs, lost=_lost)
     traced = []
     failed = 0
