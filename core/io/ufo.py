@@ -80,6 +80,22 @@ INFO_FIELDS = {
     "capHeight": "cap_height",
 }
 
+# The top of a UFO 3 as ufoLib writes it, besides its glyphs folders ("glyphs", "glyphs.<layer>").
+UFO_ENTRIES = frozenset(
+    {
+        "metainfo.plist",
+        "fontinfo.plist",
+        "groups.plist",
+        "kerning.plist",
+        "features.fea",
+        "lib.plist",
+        "layercontents.plist",
+        "images",
+        "data",
+    }
+)
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
 # Largest coordinate difference between the file's points and the lib data's drawing still called a match.
 POINT_TOLERANCE = 1e-6
 
@@ -138,11 +154,21 @@ def glyph_to_glif(glyph: Glyph) -> str:
 
 
 def _save_atomically(source: ufoLib2.Font, path: Path) -> None:
-    """Save into a temporary sibling, then rename the old UFO away, the new one in, and delete the old."""
+    """Save into a temporary sibling, then rename the old UFO away, the new one in, and delete the old.
+
+    Files in the old UFO that are not part of the format (``foreign_entries``) are copied into the new one
+    first, so that saving over a UFO deletes nothing that someone else put in its folder.
+    """
     tmp = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".saving", dir=path.parent))
     try:
         new, old = tmp / path.name, tmp / "previous"
         source.save(new, formatVersion=3)
+        for entry in foreign_entries(path) if path.is_dir() else []:
+            (new / entry).parent.mkdir(exist_ok=True)
+            if (path / entry).is_dir():
+                shutil.copytree(path / entry, new / entry, symlinks=True)
+            else:
+                shutil.copy2(path / entry, new / entry, follow_symlinks=False)
         had_old = path.exists() or path.is_symlink()
         if had_old:
             os.rename(path, old)
@@ -154,6 +180,26 @@ def _save_atomically(source: ufoLib2.Font, path: Path) -> None:
             raise
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
+
+
+def foreign_entries(ufo_path: Path) -> list[Path]:
+    """What a UFO folder holds besides the UFO: entries at its top that the format does not name (a README,
+    a version-control folder), and in images/ the folders and files that are not PNG images (which UFO
+    readers skip). Paths relative to the UFO."""
+    out = [
+        Path(e.name)
+        for e in os.scandir(ufo_path)
+        if e.name not in UFO_ENTRIES and e.name != "glyphs" and not e.name.startswith("glyphs.")
+    ]
+    images = ufo_path / "images"
+    if images.is_dir():
+        out += [Path("images", e.name) for e in os.scandir(images) if e.is_dir() or not _is_png(Path(e.path))]
+    return out
+
+
+def _is_png(path: Path) -> bool:
+    with open(path, "rb") as f:
+        return f.read(len(PNG_SIGNATURE)) == PNG_SIGNATURE
 
 
 # ---- reading ---------------------------------------------------------------------------------------
@@ -181,6 +227,7 @@ def _font_from_ufo(source: ufoLib2.Font, messages: list[str]) -> Font:
         data={name: bytes(source.data[name]) for name in source.data},
         default_layer=LayerInfo(default.name, default.color, _plain(dict(default.lib))),
         layers=layers,
+        default_layer_index=list(source.layers).index(default),
     )
 
 
@@ -339,11 +386,12 @@ def _font_to_ufo(font: Font) -> ufoLib2.Font:
     default = ufo.Layer(info.name, color=info.color, lib=info.lib, default=True)
     for glyph in font.ordered_glyphs():
         _glyph_to_ufo(glyph, default.newGlyph(glyph.name))
-    layers = [default]
+    layers = []
     for layer in font.layers:
         layers.append(ufo.Layer(layer.name, color=layer.color, lib=layer.lib))
         for glyph in layer.glyphs.values():
             _glyph_to_ufo(glyph, layers[-1].newGlyph(glyph.name))
+    layers.insert(font.default_layer_index, default)
     target = ufoLib2.Font(layers=ufo.LayerSet.from_iterable(layers))
     _info_to_ufo(font.info, target.info)
     target.lib.update(font.lib)

@@ -52,7 +52,8 @@ class Layer(LayerInfo):
 @dataclass(slots=True)
 class Font:
     """A font: ``glyphs`` is the default layer (the one edited and exported), described by
-    ``default_layer``; ``layers`` are the others, in their UFO order after it."""
+    ``default_layer``; ``layers`` are the others, in their UFO order, with the default layer at
+    ``default_layer_index`` among them all (0, first, as most editors write it)."""
 
     info: FontInfo = field(default_factory=FontInfo)
     glyphs: dict[str, Glyph] = field(default_factory=dict)
@@ -65,6 +66,7 @@ class Font:
     data: dict[str, bytes] = field(default_factory=dict)
     default_layer: LayerInfo = field(default_factory=LayerInfo)
     layers: list[Layer] = field(default_factory=list)
+    default_layer_index: int = 0
 
     def ordered_glyphs(self) -> list[Glyph]:
         """Glyphs in glyph order (each once), then any not listed there in insertion order."""
@@ -91,4 +93,5 @@ class Font:
             dict(self.data),
             _copy.deepcopy(self.default_layer),
             [layer.copy() for layer in self.layers],
+            self.default_layer_index,
         )

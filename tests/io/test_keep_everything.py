@@ -168,3 +168,34 @@ def test_export_leaves_out_skip_export_glyphs_and_draws_them_into_their_users(ri
     aacute = built["glyf"]["aacute"]
     assert not aacute.isComposite() and aacute.numberOfContours >= 3  # "a" with "o" drawn in, not referenced
     assert report.glyph_count == len(built.getGlyphOrder())
+
+
+def test_the_default_layer_keeps_its_place_among_the_layers(tmp_path):
+    background = ufoLib2.objects.Layer("public.background")
+    source = ufoLib2.Font(
+        layers=ufoLib2.objects.LayerSet.from_iterable([background, ufoLib2.objects.Layer()])
+    )
+    source.newGlyph("a")
+    source.save(tmp_path / "bg-first.ufo")
+    write_font(read_font(tmp_path / "bg-first.ufo"), tmp_path / "saved.ufo")
+    assert ufoLib2.Font.open(tmp_path / "saved.ufo").layers.layerOrder == [
+        "public.background",
+        "public.default",
+    ]
+
+
+def test_saving_over_a_ufo_keeps_files_that_are_not_part_of_the_format(rich_ufo):
+    """A README or a version-control folder in the UFO, a JPEG in images/ (UFO readers see PNGs only)."""
+    (rich_ufo / "README.txt").write_text("notes")
+    (rich_ufo / ".git").mkdir()
+    (rich_ufo / ".git" / "HEAD").write_text("ref: refs/heads/main\n")
+    (rich_ufo / "images" / "photo.jpg").write_bytes(b"\xff\xd8\xff\xe0")
+    (rich_ufo / "data" / ".hidden").write_bytes(b"x")
+    font = read_font(rich_ufo)
+    del font.images["other.png"]  # a PNG the font no longer has is gone after saving
+    write_font(font, rich_ufo)
+    assert (rich_ufo / "README.txt").read_text() == "notes"
+    assert (rich_ufo / ".git" / "HEAD").read_text() == "ref: refs/heads/main\n"
+    assert (rich_ufo / "images" / "photo.jpg").read_bytes() == b"\xff\xd8\xff\xe0"
+    assert (rich_ufo / "data" / ".hidden").read_bytes() == b"x"
+    assert not (rich_ufo / "images" / "other.png").exists() and (rich_ufo / "images" / "sketch.png").exists()
