@@ -33,6 +33,7 @@ class Piece:
     handles: list[np.ndarray]
     params: dict[str, float]
     smooth_start: bool  # the node at the start joins its neighbours with a common tangent
+    g2: bool = False  # ... and a common curvature (core.capture.g2)
 
 
 @dataclass(frozen=True, slots=True)

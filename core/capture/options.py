@@ -37,6 +37,7 @@ class CaptureOptions:
     max_newton_rounds: int = 4
     conics: bool = True  # circular/conic arcs where they beat cubics (a disc becomes four arcs)
     rational: bool = False  # Sarfraz rational cubics where one replaces two or more cubics
+    continuity: str = "g1"  # at smooth joins: "g1" (common tangent) or "g2" (and curvature, core.capture.g2)
     # placement in font units: em_px pixels per em with the baseline at image row baseline_px; or, when
     # em_px is None, scaled so the ink box is ink_height units tall and placed on the baseline
     units_per_em: int = 1000

@@ -34,7 +34,7 @@ class RationalFit:
     control: np.ndarray  # (4, 2): F0, V, W, F1
     v: float
     w: float
-    error: float  # max distance (px) of the points to the curve
+    error: float  # max distance (px) of the points to the curve and of the curve to the points' polyline
 
 
 def weights(v: float, w: float) -> np.ndarray:
@@ -186,5 +186,7 @@ def fit_rational(
         return None
     m = int(np.clip(len(pts), 48, 128))
     poly = rational_points(control, v, w, np.linspace(0.0, 1.0, m + 1))
-    error = float(distances_to_polyline(poly, pts).max())
-    return RationalFit(control, v, w, error)
+    # both ways: a high weight pulls the curve towards its handle points, where there may be no points
+    chain = np.vstack([control[0], pts, control[3]])
+    error = max(distances_to_polyline(poly, pts).max(), distances_to_polyline(chain, poly).max())
+    return RationalFit(control, v, w, float(error))

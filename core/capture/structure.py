@@ -29,9 +29,8 @@ def pieces_to_contour(pieces: list[Piece]) -> Contour:
     """A closed model contour (pixel frame) of fitted pieces."""
     nodes, segments = [], []
     for p in pieces:
-        nodes.append(
-            Node(float(p.start[0]), float(p.start[1]), NodeType.SMOOTH if p.smooth_start else NodeType.CORNER)
-        )
+        kind = NodeType.G2 if p.g2 else NodeType.SMOOTH if p.smooth_start else NodeType.CORNER
+        nodes.append(Node(float(p.start[0]), float(p.start[1]), kind))
         handles = [(float(h[0]), float(h[1])) for h in p.handles]
         segments.append(Segment(SegmentKind(p.kind), handles, dict(p.params)))
     return Contour(nodes, segments, closed=True)

@@ -12,6 +12,7 @@ from core.capture.binarize import Binary, binarize
 from core.capture.boundary import Boundary, trace_boundaries
 from core.capture.corners import detect_corners
 from core.capture.fit import FitSettings, Piece, fit_boundary
+from core.capture.g2 import harmonise
 from core.capture.load import load_image
 from core.capture.options import DEFAULT_OPTIONS, FITTERS, CaptureOptions
 from core.capture.place import place_contours
@@ -20,6 +21,7 @@ from core.model import Contour, Glyph
 
 BINARY_TOLERANCE = 0.6  # px: a binary edge is known to +-0.5 px (and a fit is judged on raw points)
 GRADED_TOLERANCE = 0.12  # px: gray levels carry the edge to about a tenth of a pixel
+G2_MAX_CHANGE = 2.0  # tolerances: how far a G2 node slide may move the pieces either side from their fit
 
 
 def feature_scale(boundaries: list[Boundary]) -> float:
@@ -70,6 +72,16 @@ def fit(
     raise ValueError(f"unknown fitter {options.fitter!r}; choose from {', '.join(FITTERS)}")
 
 
+def structure(pieces: list[Piece], settings: FitSettings, options: CaptureOptions) -> list[Piece]:
+    """Stage 6 on fitted pieces: no tiny segments; curvature-continuous smooth joins if asked."""
+    pieces = clean_pieces(pieces)
+    if options.continuity == "g2":
+        return harmonise(pieces, G2_MAX_CHANGE * settings.tolerance)
+    if options.continuity != "g1":
+        raise ValueError(f"unknown continuity {options.continuity!r}; choose g1 or g2")
+    return pieces
+
+
 def boundaries_of(binary: Binary) -> list[Boundary]:
     """Sub-pixel boundaries of a binarized image; anti-aliased coverage (a clean gray image thresholded at
     its midpoint) places its crossings by area, everything else by linear interpolation."""
@@ -89,7 +101,7 @@ def trace_pieces(
     out = []
     for b in boundaries:
         corners = detect(b.points, settings, options)
-        pieces = clean_pieces(fit(b.points, corners, settings, options))
+        pieces = structure(fit(b.points, corners, settings, options), settings, options)
         if len(pieces) >= 2 or (pieces and pieces[0].kind != "line"):
             out.append(pieces)
     return out, (dark.shape[1], dark.shape[0])

@@ -5,6 +5,11 @@ the pipeline is imported (``--jobs``), and the main process writes the results i
 stays in the image's pixel frame (the trace benchmark reads it); GLIF and UFO output are in font units. A file
 that fails is reported and the batch goes on; the exit status is 1 if any failed, 130 on Ctrl-C. Files are
 written to a temporary sibling and moved into place, so an interrupted batch leaves no half-written file.
+
+Rational cubic fits (``--rational``) are on by default for GLIF and ``--font`` output: the editor keeps each
+segment's tension (v, w) and the outline has a fifth fewer segments at the same tolerance (bench/README.md).
+SVG has no rational form; its writer draws each rational segment as cubics, so they are off for SVG unless
+asked for. ``--g2`` makes smooth joins curvature-continuous where that costs little (core.capture.g2).
 """
 
 from __future__ import annotations
@@ -51,6 +56,11 @@ def add_arguments(parser) -> None:
         default=None,
         help="Sarfraz rational cubics where one replaces two or more cubics (default: on for GLIF and "
         "--font, where the editor keeps their tension; off for SVG, which has no rational form)",
+    )
+    parser.add_argument(
+        "--g2",
+        action="store_true",
+        help="curvature-continuous (G2) smooth joins: nodes slide along their handle lines (marked g2)",
     )
     parser.add_argument("--threshold", choices=("auto", "otsu", "adaptive"), default="auto")
     parser.add_argument("--em-px", type=float, help="pixels per em (default: the ink box sets the size)")
@@ -121,6 +131,7 @@ def _options(args):
     if args.corners:
         kw["corner_method"] = args.corners
     kw["fitter"] = args.fitter
+    kw["continuity"] = "g2" if args.g2 else "g1"
     kw["rational"] = args.rational if args.rational is not None else bool(args.format == "glif" or args.font)
     if args.em_px is not None:
         kw["em_px"] = args.em_px
