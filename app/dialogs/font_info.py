@@ -44,6 +44,15 @@ class FontInfoDialog(QDialog):
             box.setValue(getattr(info, key))
             self.metrics[key] = box
             form.addRow(label, box)
+        self._readers = {
+            "family_name": lambda: self.family.text().strip(),
+            "style_name": lambda: self.style.text().strip(),
+            "version_major": self.major.value,
+            "version_minor": self.minor.value,
+            "units_per_em": self.units.value,
+            **{key: box.value for key, box in self.metrics.items()},
+        }
+        self._shown = {key: read() for key, read in self._readers.items()}
         buttons = QDialogButtonBox(
             QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButton.Cancel
         )
@@ -52,12 +61,12 @@ class FontInfoDialog(QDialog):
         form.addRow(buttons)
 
     def info(self) -> FontInfo:
-        """The edited info (everything the dialog does not show is kept)."""
+        """The edited info: a field is taken from the dialog only when its widget was changed (an empty name
+        is no change), so that accepting it unchanged changes nothing, not even a metric finer than the
+        0.1 unit shown; everything the dialog does not show is kept."""
         info = copy.deepcopy(self.original)
-        info.family_name = self.family.text().strip() or info.family_name
-        info.style_name = self.style.text().strip() or info.style_name
-        info.version_major, info.version_minor = self.major.value(), self.minor.value()
-        info.units_per_em = self.units.value()
-        for key, box in self.metrics.items():
-            setattr(info, key, box.value())
+        for key, read in self._readers.items():
+            value = read()
+            if value != self._shown[key] and value != "":
+                setattr(info, key, value)
         return info

@@ -232,7 +232,13 @@ def _font_from_ufo(source: ufoLib2.Font, messages: list[str]) -> Font:
 
 
 def _glyphs_from_ufo(layer: ufo.Layer, messages: list[str]) -> dict[str, Glyph]:
-    return {g.name: _glyph_from_ufo(g, messages) for g in layer}
+    """The layer's glyphs; messages about glyphs of a layer other than the default name the layer."""
+    if layer.default:
+        return {g.name: _glyph_from_ufo(g, messages) for g in layer}
+    noted: list[str] = []
+    glyphs = {g.name: _glyph_from_ufo(g, noted) for g in layer}
+    messages += [f"layer {layer.name!r}, {m}" for m in noted]
+    return glyphs
 
 
 def _info_from_ufo(info: ufo.Info) -> FontInfo:

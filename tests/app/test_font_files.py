@@ -231,3 +231,13 @@ def test_renaming_a_glyph_renames_it_in_the_other_layers_and_undo_restores(qtbot
     assert doc.font.layers[0].glyphs["a.ss01"].name == "a.ss01"
     doc.undo_stack.undo()
     assert [sorted(layer.glyphs) for layer in doc.font.layers] == [["a"], ["b"]]
+
+
+def test_font_info_dialog_accepted_unchanged_changes_nothing(qtbot, windows, rich_ufo):
+    """Metrics finer than the dialog shows (0.1 unit) and names with spaces come back as they were."""
+    font = read_font(rich_ufo)
+    font.info.descender, font.info.family_name = -448.25, "Rich "
+    dialog = fw.FontInfoDialog(font.info)
+    assert dialog.info() == font.info
+    dialog.metrics["x_height"].setValue(1010)
+    assert dialog.info().x_height == 1010 and dialog.info().descender == -448.25

@@ -9,7 +9,7 @@ from fontTools.ttLib import TTFont
 from core.cli import main as cli_main
 from core.io.export.build import build_font
 from core.io.ufo import LIB_KEY, POINTS_KEY, read_font, write_font
-from core.model import Contour, Font, Glyph, Node, NodeType, Segment, SegmentKind
+from core.model import Contour, Font, Glyph, Layer, Node, NodeType, Segment, SegmentKind
 
 
 def differences(before: dict, after: dict) -> dict:
@@ -199,3 +199,17 @@ def test_saving_over_a_ufo_keeps_files_that_are_not_part_of_the_format(rich_ufo)
     assert (rich_ufo / "images" / "photo.jpg").read_bytes() == b"\xff\xd8\xff\xe0"
     assert (rich_ufo / "data" / ".hidden").read_bytes() == b"x"
     assert not (rich_ufo / "images" / "other.png").exists() and (rich_ufo / "images" / "sketch.png").exists()
+
+
+def test_a_changed_outline_in_another_layer_is_reported_with_its_layer(tmp_path):
+    font = Font()
+    font.add_glyph(spline_glyph())
+    font.layers.append(Layer("public.background", glyphs={"s": spline_glyph()}))
+    write_font(font, tmp_path / "s.ufo")
+    other = ufoLib2.Font.open(tmp_path / "s.ufo")
+    other.layers["public.background"]["s"].contours[0].points[0].x = -5
+    other.save()
+    warnings: list[str] = []
+    again = read_font(tmp_path / "s.ufo", warnings)
+    assert len(warnings) == 1 and "layer 'public.background', glyph 's': outline was changed" in warnings[0]
+    assert again.glyphs["s"] == spline_glyph()
