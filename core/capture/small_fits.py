@@ -2,7 +2,8 @@
 
 numpy.linalg's SVD-based solvers cost tens of microseconds a call whatever the size; these fits are a few
 sums: a total least-squares line from the eigen-decomposition of the 2 x 2 scatter matrix, a parabola from
-its 3 x 3 normal equations (abscissae scaled to [-1, 1] first, which keeps them well conditioned).
+its 3 x 3 normal equations solved by cofactors (abscissae scaled to [-1, 1] first, which keeps them well
+conditioned).
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ import numpy as np
 
 def _scatter(pts: np.ndarray) -> tuple[np.ndarray, float, float, float]:
     """Centroid and the entries (xx, xy, yy) of the scatter matrix about it."""
-    c = pts.mean(axis=0)
+    c = pts.sum(axis=0) / len(pts)  # the mean (np.mean's own arithmetic, without its overhead)
     dx, dy = pts[:, 0] - c[0], pts[:, 1] - c[1]
     return c, float(dx @ dx), float(dx @ dy), float(dy @ dy)
 
@@ -44,11 +45,15 @@ def parabola(u: np.ndarray, values: np.ndarray) -> np.ndarray:
     scale = float(np.abs(u).max()) or 1.0
     x = u / scale
     x2 = x * x
-    m = [len(x), float(x.sum()), float(x2.sum()), float(x2 @ x), float(x2 @ x2)]
-    gram = np.array([m[0:3], m[1:4], m[2:5]])
-    rhs = np.array([values.sum(axis=0), x @ values, x2 @ values])
-    try:
-        coef = np.linalg.solve(gram, rhs)
-    except np.linalg.LinAlgError:
-        coef = np.linalg.lstsq(np.column_stack([np.ones_like(x), x, x2]), values, rcond=None)[0]
+    s0, s1, s2, s3, s4 = len(x), float(x.sum()), float(x2.sum()), float(x2 @ x), float(x2 @ x2)
+    # the inverse of the symmetric Gram matrix [[s0 s1 s2] [s1 s2 s3] [s2 s3 s4]] by cofactors
+    a00, a01, a02 = s2 * s4 - s3 * s3, s2 * s3 - s1 * s4, s1 * s3 - s2 * s2
+    det = s0 * a00 + s1 * a01 + s2 * a02
+    if not abs(det) > 1e-12 * max(s0, 1.0) ** 3:  # (nearly) singular: u takes fewer than three values
+        v = np.column_stack([np.ones_like(x), x, x2])
+        coef = np.linalg.lstsq(v, values, rcond=None)[0]
+    else:
+        a11, a12, a22 = s0 * s4 - s2 * s2, s1 * s2 - s0 * s3, s0 * s2 - s1 * s1
+        inverse = np.array([[a00, a01, a02], [a01, a11, a12], [a02, a12, a22]]) / det
+        coef = inverse @ np.array([values.sum(axis=0), x @ values, x2 @ values])
     return coef / np.array([1.0, scale, scale * scale]).reshape((3,) + (1,) * (coef.ndim - 1))
