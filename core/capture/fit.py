@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from core.capture.arclength import cumulative_length, points_at
+from core.capture.arclength import cumulative_length, indices_near, points_at
 from core.capture.bezier_fit import fit_cubic
 from core.capture.boundary import polygon_area
 from core.capture.conic_fit import circle_nodes, fit_circle, fit_conic_weight
@@ -76,16 +76,17 @@ def refine_corner(
     the two corners of a serif or a bar end each get their own edge, not the turn beyond it.
     """
     p = raw[i]
-    d = s - s[i]
-    ahead = np.mod(d, total)
-    behind = np.mod(-d, total)
     near = 0.8 if settings.tolerance >= 0.3 else 0.4
     far = max(2.0 * settings.scale, near + 2.0)
+    window = indices_near(s, total, i, far)  # the arms lie within far of the corner
+    d = s[window] - s[i]
+    ahead = np.mod(d, total)
+    behind = np.mod(-d, total)
 
     def arm(dist: np.ndarray, limit: float) -> np.ndarray:
         # skip the points the pixel grid cut off at both ends; a short edge keeps more of them
         for skip in (near, 0.5 * near):
-            pts = raw[(dist > skip) & (dist < min(far, limit - skip))]
+            pts = raw[window[(dist > skip) & (dist < min(far, limit - skip))]]
             if len(pts) >= 3:
                 break
         return pts
@@ -168,9 +169,10 @@ def extremum_position(raw: np.ndarray, s: np.ndarray, total: float, i: int, tang
     """Where the boundary near point i peaks along the normal of an axis-aligned tangent: the vertex of a
     least-squares parabola through the raw points within arc length w (a binary staircase's flat top says
     little on its own; the parabola pools the points around it)."""
-    d = np.abs(s - s[i])
+    window = indices_near(s, total, i, w)
+    d = np.abs(s[window] - s[i])
     d = np.minimum(d, total - d)
-    pts = raw[d <= w]
+    pts = raw[window[d <= w]]
     along, across = (0, 1) if abs(tangent[0]) > 0.5 else (1, 0)
     u = pts[:, along] - raw[i, along]
     v = pts[:, across]

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from core.capture.arclength import cumulative_length, points_at
+from core.capture.arclength import cumulative_length, indices_near, points_at
 from core.capture.corners.base import Corners, make_corners
 from core.capture.small_fits import line_rms, parabola
 
@@ -50,17 +50,19 @@ def smooth_explains(
     Pixel steps on a tight curve read as a sharp turn at small scale, but a parabola fits them no worse than
     two lines; a real corner's two straight arms fit two lines much better than one parabola.
     """
-    d = s - s[i]
+    near = indices_near(s, total, i, reach)
+    d = s[near] - s[i]
     d = (d + 0.5 * total) % total - 0.5 * total
-    near = np.abs(d) <= reach
-    before, after = near & (d <= 0), near & (d >= 0)
-    if before.sum() < 3 or after.sum() < 3:
+    keep = np.abs(d) <= reach
+    near, d = near[keep], d[keep]
+    before, after = near[d <= 0], near[d >= 0]
+    if len(before) < 3 or len(after) < 3:
         return False
-    u = d[near] / reach
+    u = d / reach
     v = np.column_stack([np.ones_like(u), u, u * u])
     coef = parabola(u, points[near])
     smooth = float(np.sqrt(((v @ coef - points[near]) ** 2).sum(axis=1).mean()))
-    nb, na = before.sum(), after.sum()
+    nb, na = len(before), len(after)
     corner = np.sqrt((nb * line_rms(points[before]) ** 2 + na * line_rms(points[after]) ** 2) / (nb + na))
     return smooth <= max(0.35 * tol, 1.25 * corner)
 
