@@ -243,6 +243,7 @@ def _glyphs_from_ufo(layer: ufo.Layer, messages: list[str]) -> dict[str, Glyph]:
 
 def _info_from_ufo(info: ufo.Info) -> FontInfo:
     model = FontInfo()
+    model.defaulted = frozenset(f for a, f in INFO_FIELDS.items() if getattr(info, a, None) is None)
     for attr in sorted(fontInfoAttributesVersion3):
         value = getattr(info, attr, None)
         if value is None:
@@ -415,8 +416,11 @@ def _font_to_ufo(font: Font) -> ufoLib2.Font:
 def _info_to_ufo(info: FontInfo, target: ufo.Info) -> None:
     for attr, value in info.extra.items():
         setattr(target, attr, value)
+    unset = FontInfo()
     for attr, field_name in INFO_FIELDS.items():
-        setattr(target, attr, getattr(info, field_name))
+        value = getattr(info, field_name)
+        if field_name not in info.defaulted or value != getattr(unset, field_name):
+            setattr(target, attr, value)
 
 
 def _glyph_to_ufo(glyph: Glyph, target: ufo.Glyph) -> None:

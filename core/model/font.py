@@ -11,7 +11,11 @@ from core.model.glyph import Glyph
 
 @dataclass(slots=True)
 class FontInfo:
-    """The font-wide names and vertical metrics; every other fontinfo.plist attribute stays in ``extra``."""
+    """The font-wide names and vertical metrics; every other fontinfo.plist attribute stays in ``extra``.
+
+    ``defaulted`` names the fields the source did not set (they hold the defaults here); a UFO gets them
+    written only once they differ from the default, so that saving adds no values nobody chose.
+    """
 
     family_name: str = "Untitled"
     style_name: str = "Regular"
@@ -23,6 +27,7 @@ class FontInfo:
     x_height: float = 500.0
     cap_height: float = 700.0
     extra: dict[str, Any] = field(default_factory=dict)
+    defaulted: frozenset[str] = frozenset()
 
 
 @dataclass(slots=True)

@@ -213,3 +213,19 @@ def test_a_changed_outline_in_another_layer_is_reported_with_its_layer(tmp_path)
     again = read_font(tmp_path / "s.ufo", warnings)
     assert len(warnings) == 1 and "layer 'public.background', glyph 's': outline was changed" in warnings[0]
     assert again.glyphs["s"] == spline_glyph()
+
+
+def test_font_info_the_ufo_did_not_set_is_not_added_unless_changed(tmp_path, ufo_fields):
+    source = ufoLib2.Font()
+    source.info.familyName = "Sparse"
+    source.newGlyph("a")
+    source.glyphOrder = ["a"]
+    source.save(tmp_path / "sparse.ufo")
+    font = read_font(tmp_path / "sparse.ufo")
+    assert (font.info.units_per_em, font.info.x_height) == (1000, 500)  # the defaults, to edit and export
+    write_font(font, tmp_path / "saved.ufo")
+    assert differences(ufo_fields(tmp_path / "sparse.ufo"), ufo_fields(tmp_path / "saved.ufo")) == {}
+    font.info.x_height = 480
+    write_font(font, tmp_path / "edited.ufo")
+    edited = ufoLib2.Font.open(tmp_path / "edited.ufo").info
+    assert (edited.xHeight, edited.capHeight, edited.familyName) == (480, None, "Sparse")
