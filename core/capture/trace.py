@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from core.capture.binarize import Binary, binarize
-from core.capture.boundary import Boundary, trace_boundaries
+from core.capture.boundary import Boundary, notch_rate, trace_boundaries
 from core.capture.corners import detect_corners
 from core.capture.fit import FitSettings, Piece, fit_boundary
 from core.capture.g2 import harmonise
@@ -20,6 +20,10 @@ from core.capture.structure import clean_pieces, pieces_to_contour
 from core.model import Contour, Glyph
 
 BINARY_TOLERANCE = 0.6  # px: a binary edge is known to +-0.5 px (and a fit is judged on raw points)
+# A binary image with more than ROUGH_NOTCHES notches per 100 px of boundary (boundary.notch_rate) was
+# resampled or is noisy: its edge is quantised twice and known to about +-0.8 px (bench/trace-degrade.md).
+ROUGH_NOTCHES = 0.2
+ROUGH_TOLERANCE = 0.8
 GRADED_TOLERANCE = 0.12  # px: gray levels carry the edge to about a tenth of a pixel
 G2_MAX_CHANGE = 2.0  # tolerances: how far a G2 node slide may move the pieces either side from their fit
 
@@ -35,11 +39,12 @@ def feature_scale(boundaries: list[Boundary]) -> float:
 
 
 def settings_for(boundaries: list[Boundary], graded: bool, options: CaptureOptions) -> FitSettings:
-    tol = (
-        options.tolerance
-        if options.tolerance is not None
-        else (GRADED_TOLERANCE if graded else BINARY_TOLERANCE)
-    )
+    if options.tolerance is not None:
+        tol = options.tolerance
+    elif graded:
+        tol = GRADED_TOLERANCE
+    else:
+        tol = ROUGH_TOLERANCE if notch_rate(boundaries) > ROUGH_NOTCHES else BINARY_TOLERANCE
     return FitSettings(
         tolerance=tol,
         scale=feature_scale(boundaries),
