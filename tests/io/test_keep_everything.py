@@ -9,7 +9,7 @@ from fontTools.ttLib import TTFont
 from core.cli import main as cli_main
 from core.io.export.build import build_font
 from core.io.ufo import LIB_KEY, POINTS_KEY, read_font, write_font
-from core.model import Contour, Font, Glyph, Node, NodeType, Segment, SegmentKind
+from core.model import Contour, Font, Glyph, Layer, Node, NodeType, Segment, SegmentKind
 
 
 def differences(before: dict, after: dict) -> dict:
@@ -168,3 +168,64 @@ def test_export_leaves_out_skip_export_glyphs_and_draws_them_into_their_users(ri
     aacute = built["glyf"]["aacute"]
     assert not aacute.isComposite() and aacute.numberOfContours >= 3  # "a" with "o" drawn in, not referenced
     assert report.glyph_count == len(built.getGlyphOrder())
+
+
+def test_the_default_layer_keeps_its_place_among_the_layers(tmp_path):
+    background = ufoLib2.objects.Layer("public.background")
+    source = ufoLib2.Font(
+        layers=ufoLib2.objects.LayerSet.from_iterable([background, ufoLib2.objects.Layer()])
+    )
+    source.newGlyph("a")
+    source.save(tmp_path / "bg-first.ufo")
+    write_font(read_font(tmp_path / "bg-first.ufo"), tmp_path / "saved.ufo")
+    assert ufoLib2.Font.open(tmp_path / "saved.ufo").layers.layerOrder == [
+        "public.background",
+        "public.default",
+    ]
+
+
+def test_saving_over_a_ufo_keeps_files_that_are_not_part_of_the_format(rich_ufo):
+    """A README or a version-control folder in the UFO, a JPEG in images/ (UFO readers see PNGs only)."""
+    (rich_ufo / "README.txt").write_text("notes")
+    (rich_ufo / ".git").mkdir()
+    (rich_ufo / ".git" / "HEAD").write_text("ref: refs/heads/main\n")
+    (rich_ufo / "images" / "photo.jpg").write_bytes(b"\xff\xd8\xff\xe0")
+    (rich_ufo / "data" / ".hidden").write_bytes(b"x")
+    font = read_font(rich_ufo)
+    del font.images["other.png"]  # a PNG the font no longer has is gone after saving
+    write_font(font, rich_ufo)
+    assert (rich_ufo / "README.txt").read_text() == "notes"
+    assert (rich_ufo / ".git" / "HEAD").read_text() == "ref: refs/heads/main\n"
+    assert (rich_ufo / "images" / "photo.jpg").read_bytes() == b"\xff\xd8\xff\xe0"
+    assert (rich_ufo / "data" / ".hidden").read_bytes() == b"x"
+    assert not (rich_ufo / "images" / "other.png").exists() and (rich_ufo / "images" / "sketch.png").exists()
+
+
+def test_a_changed_outline_in_another_layer_is_reported_with_its_layer(tmp_path):
+    font = Font()
+    font.add_glyph(spline_glyph())
+    font.layers.append(Layer("public.background", glyphs={"s": spline_glyph()}))
+    write_font(font, tmp_path / "s.ufo")
+    other = ufoLib2.Font.open(tmp_path / "s.ufo")
+    other.layers["public.background"]["s"].contours[0].points[0].x = -5
+    other.save()
+    warnings: list[str] = []
+    again = read_font(tmp_path / "s.ufo", warnings)
+    assert len(warnings) == 1 and "layer 'public.background', glyph 's': outline was changed" in warnings[0]
+    assert again.glyphs["s"] == spline_glyph()
+
+
+def test_font_info_the_ufo_did_not_set_is_not_added_unless_changed(tmp_path, ufo_fields):
+    source = ufoLib2.Font()
+    source.info.familyName = "Sparse"
+    source.newGlyph("a")
+    source.glyphOrder = ["a"]
+    source.save(tmp_path / "sparse.ufo")
+    font = read_font(tmp_path / "sparse.ufo")
+    assert (font.info.units_per_em, font.info.x_height) == (1000, 500)  # the defaults, to edit and export
+    write_font(font, tmp_path / "saved.ufo")
+    assert differences(ufo_fields(tmp_path / "sparse.ufo"), ufo_fields(tmp_path / "saved.ufo")) == {}
+    font.info.x_height = 480
+    write_font(font, tmp_path / "edited.ufo")
+    edited = ufoLib2.Font.open(tmp_path / "edited.ufo").info
+    assert (edited.xHeight, edited.capHeight, edited.familyName) == (480, None, "Sparse")
