@@ -6,6 +6,10 @@ phi + O(a). Richardson extrapolation to a = 0 from two scales, phi = 2 theta(a) 
 corner's own turn and cancels the part any curvature explains, so round bowls and tight curves do not fire
 while corners between curves still do. Working in arc length (not point counts) suits unevenly spaced
 sub-pixel points. Corners are the local maxima of |phi| within +-a that exceed ``angle`` degrees.
+
+Two corners closer than one arm (a serif's foot 2.5 px tall at text sizes, a bar's end) read as one broad
+turn at scale a. Each candidate is therefore also tested against three straight runs through its
+neighbourhood: where they fit far better than one smooth arc or two lines, both joins become corners.
 """
 
 from __future__ import annotations
@@ -40,33 +44,90 @@ def corner_strength(points: np.ndarray, scale: float) -> np.ndarray:
     return np.degrees(np.where(phi * t1 > 0, np.minimum(np.abs(phi), np.abs(t1)), 0.0))
 
 
+PAIR_ANGLE = 50.0  # degrees each join of a corner pair turns at least: a binary staircase's own steps turn 45
+
+
 def _line_rms(pts: np.ndarray) -> float:
     c = pts - pts.mean(axis=0)
     return float(np.sqrt(np.linalg.eigvalsh(c.T @ c)[0] / len(pts)))
 
 
-def smooth_explains(
-    points: np.ndarray, s: np.ndarray, total: float, i: int, reach: float, tol: float
-) -> bool:
-    """Does one smooth arc (x and y quadratic in arc length) explain the points within reach of i as well as
-    two straight arms meeting at i do?
-
-    Pixel steps on a tight curve read as a sharp turn at small scale, but a parabola fits them no worse than
-    two lines; a real corner's two straight arms fit two lines much better than one parabola.
-    """
+def arc_fits(points: np.ndarray, s: np.ndarray, total: float, i: int, reach: float) -> tuple[float, float]:
+    """RMS distances of the points within reach of i to one smooth arc (x and y quadratic in arc length) and
+    to two straight arms meeting at i (inf when either side has under three points)."""
     d = s - s[i]
     d = (d + 0.5 * total) % total - 0.5 * total
     near = np.abs(d) <= reach
     before, after = near & (d <= 0), near & (d >= 0)
     if before.sum() < 3 or after.sum() < 3:
-        return False
+        return np.inf, np.inf
     u = d[near] / reach
     v = np.column_stack([np.ones_like(u), u, u * u])
     coef, *_ = np.linalg.lstsq(v, points[near], rcond=None)
     smooth = float(np.sqrt(((v @ coef - points[near]) ** 2).sum(axis=1).mean()))
     nb, na = before.sum(), after.sum()
     corner = np.sqrt((nb * _line_rms(points[before]) ** 2 + na * _line_rms(points[after]) ** 2) / (nb + na))
-    return smooth <= max(0.35 * tol, 1.25 * corner)
+    return smooth, float(corner)
+
+
+def _run_lines(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Total least-squares lines of every run pts[a:b] (b exclusive) from prefix sums: the squared residual
+    sum ``sse[a, b]`` and the direction ``ang[a, b]`` (radians, oriented from pts[a] towards pts[b - 1])."""
+    m = len(pts)
+    c = pts - pts.mean(axis=0)
+    x, y = c[:, 0], c[:, 1]
+    sums = np.vstack([np.zeros(6), np.cumsum(np.column_stack([np.ones(m), x, y, x * x, y * y, x * y]), 0)])
+    a, b = np.triu_indices(m + 1, 1)
+    n, sx, sy, sxx, syy, sxy = (sums[b] - sums[a]).T
+    vxx, vyy, vxy = sxx - sx * sx / n, syy - sy * sy / n, sxy - sx * sy / n
+    sse = np.full((m + 1, m + 1), np.inf)
+    ang = np.zeros((m + 1, m + 1))
+    sse[a, b] = np.maximum(0.5 * (vxx + vyy) - np.hypot(0.5 * (vxx - vyy), vxy), 0.0)
+    theta = 0.5 * np.arctan2(2 * vxy, vxx - vyy)
+    chord = pts[b - 1] - pts[a]
+    ang[a, b] = np.where(chord[:, 0] * np.cos(theta) + chord[:, 1] * np.sin(theta) < 0, theta + np.pi, theta)
+    return sse, ang
+
+
+def _signed_turn(a1: np.ndarray, a2: np.ndarray) -> np.ndarray:
+    """Degrees from direction a1 to direction a2 (radians), in (-180, 180]."""
+    return np.degrees((a2 - a1 + np.pi) % (2 * np.pi) - np.pi)
+
+
+def corner_pair(
+    points: np.ndarray, s: np.ndarray, total: float, i: int, reach: float, angle: float
+) -> tuple[int, int, float, float] | None:
+    """Two corners less than reach / 2 apart near point i (a serif's foot, a bar's end, a notch), which one
+    arm length cannot tell apart: the best three straight runs through the points within reach of i whose
+    joins both turn by more than ``angle`` degrees around a middle run at least a pixel long.
+
+    Returns the boundary indices of the two joins, the rms distance to those three lines and the rms to the
+    best two lines meeting anywhere in reach (None when no such three runs exist).
+    """
+    d = s - s[i]
+    d = (d + 0.5 * total) % total - 0.5 * total
+    idx = np.flatnonzero(np.abs(d) <= reach)
+    if len(idx) < 6:
+        return None
+    idx = idx[np.argsort(d[idx])]
+    pts, at = points[idx], d[idx]
+    m = len(pts)
+    sse, ang = _run_lines(pts)
+    cut = np.arange(2, m - 1)  # a run has at least two points
+    best2 = float((sse[0, cut] + sse[cut, m]).min())
+    j, k = np.meshgrid(cut, cut, indexing="ij")  # runs pts[:j], pts[j:k], pts[k:]
+    middle = at[np.maximum(k - 1, 0)] - at[j]
+    t1, t2 = _signed_turn(ang[0, j], ang[j, k]), _signed_turn(ang[j, k], ang[k, m])
+    # a step (joins turning opposite ways) shorter than 1.5 px is a staircase's own jog, not a feature
+    shortest = np.where(t1 * t2 > 0, 1.0, 1.5)
+    ok = (k - j >= 2) & (middle >= shortest) & (middle <= 0.5 * reach)
+    ok &= (np.abs(t1) > angle) & (np.abs(t2) > angle)
+    three = np.where(ok, sse[0, j] + sse[j, k] + sse[k, m], np.inf)
+    best = int(np.argmin(three))
+    if not np.isfinite(three.flat[best]):
+        return None
+    jj, kk = int(j.flat[best]), int(k.flat[best])
+    return int(idx[jj]), int(idx[kk]), float(np.sqrt(three.flat[best] / m)), float(np.sqrt(best2 / m))
 
 
 def twoscale(
@@ -75,7 +136,7 @@ def twoscale(
     """Corners (strength = degrees of turn) of a closed sub-pixel boundary; arm length ``scale`` in px.
 
     With a ``tolerance`` (the boundary's noise, px), a candidate that one smooth arc over +-2 scale explains
-    within it is dropped.
+    within it is dropped, unless three straight runs explain it far better (a corner pair, both kept).
     """
     pts = np.asarray(points, float)
     n = len(pts)
@@ -91,11 +152,26 @@ def twoscale(
             break
         if blocked[i]:
             continue
-        if tolerance > 0 and smooth_explains(pts, s, total, int(i), 2.0 * scale, tolerance):
-            continue
-        taken.append(int(i))
-        d = np.abs(s - s[i])
-        d = np.minimum(d, total - d)
-        blocked |= d < scale
+        found = [int(i)]
+        if tolerance > 0:
+            reach = 2.0 * scale
+            smooth, corner = arc_fits(pts, s, total, int(i), reach)
+            explained = np.isfinite(smooth) and smooth <= max(0.35 * tolerance, 1.25 * corner)
+            pair = corner_pair(pts, s, total, int(i), reach, max(angle, PAIR_ANGLE))
+            # three straight runs must fit far better than one arc or two lines; splitting a corner that
+            # two arms already explain needs more (a jagged corner's noise buys a third line cheaply)
+            bar = 0.7 * min(smooth, pair[3]) if pair is not None else -1.0
+            if not explained:
+                bar = min(bar, 0.4 * corner)
+            if pair is not None and pair[2] <= bar:
+                found = list(pair[:2])
+            elif explained:
+                continue
+        for c in found:
+            d = np.abs(s - s[c])
+            d = np.minimum(d, total - d)
+            if not any(d[t] < 1.0 for t in taken):
+                taken.append(c)
+                blocked |= d < scale
     idx = np.array(sorted(taken), int)
     return make_corners(idx, strength[idx])
