@@ -16,7 +16,9 @@ import numpy as np
 
 from core.capture.arclength import cumulative_length, points_at
 from core.capture.bezier_fit import fit_cubic
+from core.capture.boundary import polygon_area
 from core.capture.conic_fit import circle_nodes, fit_circle, fit_conic_weight
+from core.capture.rational_fit import fit_rational
 from core.capture.smooth import smooth_boundary
 
 SQRT_HALF = 0.5**0.5
@@ -26,11 +28,12 @@ SQRT_HALF = 0.5**0.5
 class Piece:
     """One fitted segment in pixel coordinates: kind, start point, off-curve points, shape parameters."""
 
-    kind: str  # "line", "cubic" or "conic"
+    kind: str  # "line", "cubic", "conic" or "rational_cubic"
     start: np.ndarray
     handles: list[np.ndarray]
     params: dict[str, float]
     smooth_start: bool  # the node at the start joins its neighbours with a common tangent
+    g2: bool = False  # ... and a common curvature (core.capture.g2)
 
 
 @dataclass(frozen=True, slots=True)
@@ -40,6 +43,7 @@ class FitSettings:
     smooth_passes: int
     newton_rounds: int
     conics: bool
+    rational: bool = False  # a Sarfraz rational cubic where it replaces two or more cubics (rational_fit)
 
 
 def _unit(v: np.ndarray) -> np.ndarray | None:
@@ -130,7 +134,8 @@ def run_extrema(
     q = points_at(sm, s, total, np.concatenate([s[run] - h, s[run] + h]))
     der = q[len(run) :] - q[: len(run)]
     found: list[tuple[float, int, np.ndarray]] = []
-    arc = np.mod(s[run] - s[run[0]], total)
+    # arc length along the run; a run round the whole loop (one corner, or none) ends at ``total``, not 0
+    arc = np.concatenate([[0.0], np.cumsum(np.mod(np.diff(s[run]), total))])
     length = arc[-1]
     for axis in (0, 1):
         v = der[:, axis]
@@ -216,7 +221,16 @@ def fit_span(
     unknowns = (1 if d0 is not None else 2) + (1 if d3 is not None else 2)
     if len(pts) < unknowns + 1:  # too few points to solve: handles a third of the chord along the tangents
         if chord is None or (d0 is None and d3 is None):
-            return [Piece("line", p0, [], {}, smooth_start)]
+            if chord is None or len(pts) == 0:
+                return [Piece("line", p0, [], {}, smooth_start)]
+            # a few points off the chord (a serif's end, a notch a pixel or two across): a polygon vertex
+            # at the farthest one, as the pixels show it, rather than a line that cuts the feature off
+            w = pts - p0
+            m = int(np.argmax(np.abs(w[:, 0] * chord[1] - w[:, 1] * chord[0])))
+            q = pts[m]
+            return fit_span(pts[:m], p0, q, None, None, settings, smooth_start, depth + 1) + fit_span(
+                pts[m + 1 :], q, p3, None, None, settings, False, depth + 1
+            )
         third = float(np.hypot(*(p3 - p0))) / 3.0
         h1 = p0 + third * (d0 if d0 is not None else chord)
         h2 = p3 - third * (d3 if d3 is not None else chord)
@@ -227,6 +241,11 @@ def fit_span(
         if conic is not None and conic[1] <= tol:
             apex, _, w = conic
             return [Piece("conic", p0, [apex], {"weight": w}, smooth_start)]
+    if fit.error > tol and settings.rational:
+        rational = fit_rational(pts, fit, d0, d3, settings.newton_rounds + 4, tol)
+        if rational is not None and rational.error <= tol:
+            handles = [rational.control[1], rational.control[2]]
+            return [Piece("rational_cubic", p0, handles, {"v": rational.v, "w": rational.w}, smooth_start)]
     if fit.error <= tol or depth > 12 or len(pts) < 6:
         return [Piece("cubic", p0, [fit.control[1], fit.control[2]], {}, smooth_start)]
     m = min(max(fit.worst, 2), len(pts) - 3)
@@ -303,7 +322,10 @@ def _fit_boundary(
     if len(corners) == 0 and settings.conics:
         circle = fit_circle(raw)
         if circle is not None and circle[2] <= 1.5 * settings.tolerance:
-            arcs = [Piece("conic", p, [a], {"weight": SQRT_HALF}, True) for p, a in circle_nodes(*circle[:2])]
+            ring = circle_nodes(*circle[:2])
+            if polygon_area(raw) > 0:  # a hole: the arcs run clockwise on screen, as its points do
+                ring = [(ring[-k % 4][0], ring[(-k - 1) % 4][1]) for k in range(4)]
+            arcs = [Piece("conic", p, [a], {"weight": SQRT_HALF}, True) for p, a in ring]
             return arcs, [0] * 4
     sm = smooth_boundary(raw, corners, settings.smooth_passes)
     s, total = cumulative_length(sm)
@@ -332,7 +354,10 @@ def _fit_boundary(
                 for m, d in run_extrema(sm, s, total, run, h)
             ]
     else:
-        run = np.arange(n + 1) % n
+        # start the loop where the tangent is most diagonal: an extremum at the start would be lost
+        tangent = np.roll(sm, -1, axis=0) - np.roll(sm, 1, axis=0)
+        start = int(np.argmax(np.abs(tangent[:, 0] * tangent[:, 1]) / np.maximum((tangent**2).sum(1), 1e-12)))
+        run = (np.arange(n + 1) + start) % n
         ext = run_extrema(sm, s, total, run, h)
         if len(ext) < 2:
             i = int(np.argmin(sm[:, 1]))
