@@ -18,6 +18,7 @@ import numpy as np
 
 from core.capture.arclength import cumulative_length, points_at
 from core.capture.corners.base import Corners, make_corners
+from core.capture.small_fits import line_rms, parabola
 
 
 def chord_angle(points: np.ndarray, s: np.ndarray, total: float, a: float) -> np.ndarray:
@@ -47,11 +48,6 @@ def corner_strength(points: np.ndarray, scale: float) -> np.ndarray:
 PAIR_ANGLE = 50.0  # degrees each join of a corner pair turns at least: a binary staircase's own steps turn 45
 
 
-def _line_rms(pts: np.ndarray) -> float:
-    c = pts - pts.mean(axis=0)
-    return float(np.sqrt(np.linalg.eigvalsh(c.T @ c)[0] / len(pts)))
-
-
 def arc_fits(points: np.ndarray, s: np.ndarray, total: float, i: int, reach: float) -> tuple[float, float]:
     """RMS distances of the points within reach of i to one smooth arc (x and y quadratic in arc length) and
     to two straight arms meeting at i (inf when either side has under three points)."""
@@ -63,10 +59,10 @@ def arc_fits(points: np.ndarray, s: np.ndarray, total: float, i: int, reach: flo
         return np.inf, np.inf
     u = d[near] / reach
     v = np.column_stack([np.ones_like(u), u, u * u])
-    coef, *_ = np.linalg.lstsq(v, points[near], rcond=None)
+    coef = parabola(u, points[near])
     smooth = float(np.sqrt(((v @ coef - points[near]) ** 2).sum(axis=1).mean()))
     nb, na = before.sum(), after.sum()
-    corner = np.sqrt((nb * _line_rms(points[before]) ** 2 + na * _line_rms(points[after]) ** 2) / (nb + na))
+    corner = np.sqrt((nb * line_rms(points[before]) ** 2 + na * line_rms(points[after]) ** 2) / (nb + na))
     return smooth, float(corner)
 
 
