@@ -120,3 +120,13 @@ def test_convert_writes_binary_fonts_through_build_font(tmp_path, capsys, font, 
     assert cli.main(["convert", str(tmp_path / "T.ufo"), "-o", str(tmp_path / "T.ttf")]) == 0
     assert "warning: glyph '.notdef' missing; generated" in capsys.readouterr().err
     assert "glyf" in validate_font(tmp_path / "T.ttf")
+
+
+def test_problems_name_the_model_segment_even_after_a_conic_drawn_as_several_cubics(empty):
+    """A half-circle conic reaches the pen as several cubics; the tiny line after it is still segment 1."""
+    dome = Contour(
+        [Node(0, 0), Node(400, 0), Node(401, 0)],
+        [Segment(SegmentKind.CONIC, [(200, 400)], {"weight": 0.3}), Segment(), Segment()],
+    )
+    found = [m for s, m in problems_of(empty, dome) if m.startswith("tiny segment")]
+    assert found == ["tiny segment (1 units) contour 0, segment 1 at (400, 0)"]

@@ -22,7 +22,7 @@ from fontTools.pens.recordingPen import DecomposingRecordingPen, RecordingPen
 from core.io.export.build import valid_components
 from core.io.export.outlines import ModelGlyphSet, encloses_area
 from core.io.export.segments import SegmentPen, axis_extrema, point_at, sample_segments
-from core.model import Font, Glyph
+from core.model import Contour, Font, Glyph
 from core.model.pens import draw_glyph
 
 ERROR, WARNING = "error", "warning"
@@ -102,10 +102,28 @@ def _self_intersection(segments: list[np.ndarray], spacing: float):
     return tuple(segments[0][0])
 
 
-def _segment_problems(name: str, k: int, segments: list[np.ndarray], scale: float) -> list[Problem]:
+def model_segment_numbers(contour: Contour | None, segments: list[np.ndarray]) -> list[int]:
+    """For each drawn piece of a contour, the model segment it belongs to: a conic, rational cubic or A-spline
+    reaches the pen as several cubics and a TrueType run as several quadratics, and the user knows the
+    segments of the model. A piece ends its segment where it reaches the segment's end node. Without the
+    model contour (or when the drawing does not follow its nodes), the pieces are numbered as drawn."""
+    if contour is None or not contour.nodes or not np.allclose(segments[0][0], contour.nodes[0].pos):
+        return list(range(len(segments)))
+    n = len(contour.nodes)
+    out, current = [], 0
+    for ctrl in segments:
+        out.append(min(current, len(contour.segments) - 1))
+        if np.allclose(ctrl[-1], contour.nodes[(current + 1) % n].pos):
+            current += 1
+    return out
+
+
+def _segment_problems(
+    name: str, k: int, segments: list[np.ndarray], scale: float, numbers: list[int]
+) -> list[Problem]:
     out = []
     tiny = TINY_SEGMENT * scale
-    for i, ctrl in enumerate(segments):
+    for i, ctrl in zip(numbers, segments, strict=True):
         start, end = ctrl[0], ctrl[-1]
         where = f"contour {k}, segment {i} at {_fmt(start)}"
         chord = float(np.hypot(*(end - start)))
@@ -185,7 +203,8 @@ def check_glyph(glyph: Glyph, font: Font, *, truetype: bool = False, used: froze
         crossing = _self_intersection(segments, spacing=scale)
         if crossing is not None:
             out.append(Problem(name, ERROR, f"contour {k} intersects itself near {_fmt(np.round(crossing))}"))
-        out += _segment_problems(name, k, segments, scale)
+        model = glyph.contours[k] if len(pen.contours) == len(glyph.contours) else None
+        out += _segment_problems(name, k, segments, scale, model_segment_numbers(model, segments))
         closed_contours.append(segments)
     out += _direction_problems(name, closed_contours, truetype)
     out += _placement_problems(glyph, font, scale)
