@@ -68,23 +68,32 @@ def arc_fits(points: np.ndarray, s: np.ndarray, total: float, i: int, reach: flo
     return smooth, float(corner)
 
 
-def _run_lines(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Total least-squares lines of every run pts[a:b] (b exclusive) from prefix sums: the squared residual
-    sum ``sse[a, b]`` and the direction ``ang[a, b]`` (radians, oriented from pts[a] towards pts[b - 1])."""
+def _run_lines(pts: np.ndarray, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Total least-squares lines of the runs pts[a:b] (b exclusive; a and b index arrays) from prefix sums:
+    the squared residual sums ``sse`` and the directions ``ang`` (radians, oriented from pts[a] towards
+    pts[b - 1])."""
     m = len(pts)
     c = pts - pts.mean(axis=0)
     x, y = c[:, 0], c[:, 1]
     sums = np.vstack([np.zeros(6), np.cumsum(np.column_stack([np.ones(m), x, y, x * x, y * y, x * y]), 0)])
-    a, b = np.triu_indices(m + 1, 1)
     n, sx, sy, sxx, syy, sxy = (sums[b] - sums[a]).T
     vxx, vyy, vxy = sxx - sx * sx / n, syy - sy * sy / n, sxy - sx * sy / n
-    sse = np.full((m + 1, m + 1), np.inf)
-    ang = np.zeros((m + 1, m + 1))
-    sse[a, b] = np.maximum(0.5 * (vxx + vyy) - np.hypot(0.5 * (vxx - vyy), vxy), 0.0)
+    sse = np.maximum(0.5 * (vxx + vyy) - np.hypot(0.5 * (vxx - vyy), vxy), 0.0)
     theta = 0.5 * np.arctan2(2 * vxy, vxx - vyy)
     chord = pts[b - 1] - pts[a]
-    ang[a, b] = np.where(chord[:, 0] * np.cos(theta) + chord[:, 1] * np.sin(theta) < 0, theta + np.pi, theta)
+    ang = np.where(chord[:, 0] * np.cos(theta) + chord[:, 1] * np.sin(theta) < 0, theta + np.pi, theta)
     return sse, ang
+
+
+def _middle_runs(at: np.ndarray, cut: np.ndarray, shortest: float, longest: float):
+    """Every (j, k) of cut x cut, in row-major order, whose middle run at[j] .. at[k - 1] (``at`` ascending)
+    may be from ``shortest`` to ``longest`` long, a few more at the margins (the caller tests exactly)."""
+    first = np.maximum(np.searchsorted(at, at[cut] + shortest - 1e-9) + 1, cut + 2)
+    end = np.minimum(np.searchsorted(at, at[cut] + longest + 1e-9, side="right") + 1, cut[-1] + 1)
+    counts = np.maximum(end - first, 0)
+    j = np.repeat(cut, counts)
+    start = np.repeat(first - np.concatenate([[0], np.cumsum(counts)[:-1]]), counts)
+    return j, start + np.arange(len(j))
 
 
 def _signed_turn(a1: np.ndarray, a2: np.ndarray) -> np.ndarray:
@@ -112,22 +121,28 @@ def corner_pair(
     idx = window[order]
     pts, at = points[idx], d[order]
     m = len(pts)
-    sse, ang = _run_lines(pts)
     cut = np.arange(2, m - 1)  # a run has at least two points
-    best2 = float((sse[0, cut] + sse[cut, m]).min())
-    j, k = np.meshgrid(cut, cut, indexing="ij")  # runs pts[:j], pts[j:k], pts[k:]
-    middle = at[np.maximum(k - 1, 0)] - at[j]
-    t1, t2 = _signed_turn(ang[0, j], ang[j, k]), _signed_turn(ang[j, k], ang[k, m])
+    j, k = _middle_runs(at, cut, 1.0, 0.5 * reach)  # runs pts[:j], pts[j:k], pts[k:]
+    middle = at[k - 1] - at[j]
+    maybe = (k - j >= 2) & (middle >= 1.0) & (middle <= 0.5 * reach)
+    j, k, middle = j[maybe], k[maybe], middle[maybe]
+    c = len(cut)
+    sse, ang = _run_lines(pts, np.concatenate([np.zeros(c, int), cut, j]), np.concatenate([cut, [m] * c, k]))
+    head, tail = sse[:c], sse[c : 2 * c]  # runs pts[:cut] and pts[cut:]
+    best2 = float((head + tail).min())
+    first, last = ang[j - 2], ang[c + k - 2]  # the runs pts[:j] and pts[k:]
+    t1, t2 = _signed_turn(first, ang[2 * c :]), _signed_turn(ang[2 * c :], last)
     # a step (joins turning opposite ways) shorter than 1.5 px is a staircase's own jog, not a feature
     shortest = np.where(t1 * t2 > 0, 1.0, 1.5)
-    ok = (k - j >= 2) & (middle >= shortest) & (middle <= 0.5 * reach)
-    ok &= (np.abs(t1) > angle) & (np.abs(t2) > angle)
-    three = np.where(ok, sse[0, j] + sse[j, k] + sse[k, m], np.inf)
-    best = int(np.argmin(three))
-    if not np.isfinite(three.flat[best]):
+    ok = (middle >= shortest) & (np.abs(t1) > angle) & (np.abs(t2) > angle)
+    three = np.where(ok, head[j - 2] + sse[2 * c :] + tail[k - 2], np.inf)
+    if len(three) == 0:
         return None
-    jj, kk = int(j.flat[best]), int(k.flat[best])
-    return int(idx[jj]), int(idx[kk]), float(np.sqrt(three.flat[best] / m)), float(np.sqrt(best2 / m))
+    best = int(np.argmin(three))
+    if not np.isfinite(three[best]):
+        return None
+    jj, kk = int(j[best]), int(k[best])
+    return int(idx[jj]), int(idx[kk]), float(np.sqrt(three[best] / m)), float(np.sqrt(best2 / m))
 
 
 def twoscale(
