@@ -11,7 +11,7 @@ import math
 import numpy as np
 
 from core.aspline.segment import make_segment
-from core.geometry import CurveChain, RationalBezier
+from core.geometry import Bezier, CurveChain, RationalBezier
 from core.model import Contour, Glyph, Node, NodeType, Segment, SegmentKind
 
 CURVED = (SegmentKind.CUBIC, SegmentKind.QUADRATIC, SegmentKind.RATIONAL_CUBIC)
@@ -181,6 +181,8 @@ def insert_node(contour: Contour, seg_index: int, t: float, curve) -> int:
             return seg_index + piece
         return insert_node(contour, seg_index + piece, u, curve.curves[piece])
     seg = contour.segments[seg_index]
+    if seg.kind == SegmentKind.ASPLINE:
+        return _split_aspline(contour, seg_index, t, curve)
     x, y = (float(v) for v in np.asarray(curve.point(t)))
     if seg.kind == SegmentKind.LINE or (seg.kind == SegmentKind.RATIONAL_CUBIC and not seg.handles):
         first, second = seg.copy(), seg.copy()
@@ -194,6 +196,31 @@ def insert_node(contour: Contour, seg_index: int, t: float, curve) -> int:
     contour.nodes.insert(seg_index + 1, Node(x, y, smooth))
     contour.segments[seg_index : seg_index + 1] = [first, second]
     return seg_index + 1
+
+
+ASPLINE_SPLIT_ERROR = 0.1  # font units: cubics standing for the halves of an implicit A-spline piece
+
+
+def _exact_pieces(half) -> list[tuple[Segment, tuple[float, float]]]:
+    """(segment, end point) of the segments drawing one half of an A-spline piece."""
+    if isinstance(half, RationalBezier) and len(half.points) in (3, 4):
+        kind = SegmentKind.CONIC if len(half.points) == 3 else SegmentKind.RATIONAL_CUBIC
+        return [(segment_from_curve(kind, half, {}), tuple(map(float, half.end)))]
+    cubics, _ = half.to_cubics(ASPLINE_SPLIT_ERROR)
+    return [(segment_from_curve(SegmentKind.CUBIC, Bezier(c), {}), tuple(map(float, c[3]))) for c in cubics]
+
+
+def _split_aspline(contour: Contour, seg_index: int, t: float, curve) -> int:
+    """Insert a node on an A-spline segment. A sub-arc of a piece is in general no member of a family on
+    a smaller cell, so the halves keep the drawn shape in exact form instead: a rational piece (min(m, n) = 1
+    families) as its two rational halves (conic or rational cubic segments); an implicit (2,2) piece as
+    cubics within ASPLINE_SPLIT_ERROR (smooth nodes where a half needs more than one). Either half can be
+    made an A-spline again."""
+    first, second = (_exact_pieces(half) for half in curve.split(t))
+    pieces = first + second
+    contour.nodes[seg_index + 1 : seg_index + 1] = [Node(x, y, NodeType.SMOOTH) for _, (x, y) in pieces[:-1]]
+    contour.segments[seg_index : seg_index + 1] = [segment for segment, _ in pieces]
+    return seg_index + len(first)
 
 
 def _open_run(contour: Contour, seg_index: int, run: CurveChain) -> None:

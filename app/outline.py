@@ -13,7 +13,7 @@ from PyQt6.QtCore import Qt
 from PyQt6.QtGui import QPainterPath, QTransform
 
 from app.document import FontDocument
-from core.geometry import flatten_curves
+from core.geometry import BernsteinCurve, flatten_curves
 from core.geometry.chain import pieces_of
 from core.model import Font
 from core.splines import build_contour
@@ -38,13 +38,20 @@ def append_bezier(path: QPainterPath, c) -> None:
         path.cubicTo(c[1][0], c[1][1], c[2][0], c[2][1], c[3][0], c[3][1])
 
 
+def drawn_exactly(curve) -> bool:
+    """A line, quadratic or cubic Bézier: QPainterPath draws it as it is."""
+    return isinstance(curve, BernsteinCurve) and curve.is_polynomial and curve.degree <= 3
+
+
 def curves_path(path: QPainterPath, curves: list, closed: bool) -> None:
     """Append one contour's curves to ``path``."""
     curves = [piece for curve in curves for piece in pieces_of(curve)]  # TrueType runs: their pieces
     if not curves:
         return
-    rational = [i for i, c in enumerate(curves) if not (c.is_polynomial and c.degree <= 3)]
+    rational = [i for i, c in enumerate(curves) if isinstance(c, BernsteinCurve) and not drawn_exactly(c)]
     polylines = dict(zip(rational, flatten_curves([curves[i] for i in rational], TOLERANCE), strict=True))
+    # an implicit A-spline piece (Bajaj-Xu (2,2) families) is no Bernstein curve: it flattens itself
+    polylines |= {i: c.flatten(TOLERANCE) for i, c in enumerate(curves) if not isinstance(c, BernsteinCurve)}
     start = curves[0].start
     path.moveTo(float(start[0]), float(start[1]))
     for i, curve in enumerate(curves):

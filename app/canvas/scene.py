@@ -17,8 +17,8 @@ from PyQt6.QtCore import Qt
 from PyQt6.QtGui import QPainterPath
 
 from app.canvas.shape_handles import ShapeHandle, segment_knobs
-from app.outline import append_bezier, append_polyline
-from core.geometry import Line, curves_to_cubics, flatten_curves
+from app.outline import append_bezier, append_polyline, drawn_exactly
+from core.geometry import BernsteinCurve, Line, curves_to_cubics, flatten_curves
 from core.geometry.chain import pieces_of
 from core.model import Contour, Glyph
 from core.splines import SplineContour
@@ -37,10 +37,6 @@ class _Polygon:
         self.curves = [
             Line(nodes[i].pos, nodes[(i + 1) % len(nodes)].pos) for i in range(len(contour.segments))
         ]
-
-
-def _exact(curve) -> bool:
-    return curve.is_polynomial and curve.degree <= 3
 
 
 class GlyphScene:
@@ -114,8 +110,12 @@ class GlyphScene:
         keys = {}
         fit = []
         for i, piece in enumerate(flat):
-            if _exact(piece):
+            if drawn_exactly(piece):
                 out[i] = ("exact", piece)
+                continue
+            if not isinstance(piece, BernsteinCurve):  # an implicit A-spline piece converts itself
+                drawn = piece.flatten(DRAW_TOLERANCE) if live else piece.to_cubics(DRAW_TOLERANCE)[0]
+                out[i] = ("polyline", drawn) if live else ("cubics", drawn)
                 continue
             key = piece.homogeneous.tobytes()
             keys[i] = key

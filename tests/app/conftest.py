@@ -11,6 +11,7 @@ from PyQt6.QtWidgets import QApplication
 from app.application import application
 from app.document import FontDocument
 from app.windows.glyph_window import GlyphWindow
+from core.aspline.segment import make_segment
 from core.model import Contour, Font, Glyph, Node, NodeType, Segment, SegmentKind
 
 LEFT = Qt.MouseButton.LeftButton
@@ -195,3 +196,21 @@ def glyph_window_factory(qtbot):
 @pytest.fixture
 def glyph_window(glyph_window_factory):
     return glyph_window_factory()
+
+
+@pytest.fixture
+def lens_font() -> Font:
+    """A lens of two A-spline segments: Thm 5.1 on a 40-unit rectangle on top, Thm 4.1 below."""
+    a, b = (100.0, 300.0), (500.0, 300.0)
+    top = make_segment(a, b, (1.0, 1.0), (1.0, -1.0), size=40.0)  # Thm 5.1, rectangle 40 units wide
+    bottom = make_segment(b, a, (-1.0, -1.0), (-1.0, 1.0), cell="parallelogram")  # Thm 4.1
+    font = Font()
+    font.add_glyph(
+        Glyph(
+            "o",
+            [0x6F],
+            600.0,
+            [Contour([Node(*a, NodeType.CORNER), Node(*b, NodeType.CORNER)], [top, bottom])],
+        )
+    )
+    return font

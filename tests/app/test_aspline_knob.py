@@ -8,28 +8,11 @@ import numpy as np
 from app.canvas.shape_handles import ASPLINE_KNOB
 from core.aspline import families
 from core.aspline.curve import curve_of
-from core.aspline.segment import make_segment, piece_of
-from core.model import Contour, Font, Glyph, Node, NodeType
+from core.aspline.segment import piece_of
 
 
-def lens_font() -> Font:
-    a, b = (100.0, 300.0), (500.0, 300.0)
-    top = make_segment(a, b, (1.0, 1.0), (1.0, -1.0), size=40.0)  # Thm 5.1, rectangle 40 units wide
-    bottom = make_segment(b, a, (-1.0, -1.0), (-1.0, 1.0), cell="parallelogram")  # Thm 4.1
-    font = Font()
-    font.add_glyph(
-        Glyph(
-            "o",
-            [0x6F],
-            600.0,
-            [Contour([Node(*a, NodeType.CORNER), Node(*b, NodeType.CORNER)], [top, bottom])],
-        )
-    )
-    return font
-
-
-def test_dragging_an_aspline_knob_sets_its_parameter_within_range(glyph_window_factory, ui):
-    window = glyph_window_factory("o", lens_font())
+def test_dragging_an_aspline_knob_sets_its_parameter_within_range(glyph_window_factory, ui, lens_font):
+    window = glyph_window_factory("o", lens_font)
     canvas = window.canvas
     contour = canvas.glyph.contours[0]
     knobs = [k for k in canvas.shape_handles() if k.param == ASPLINE_KNOB]
