@@ -13,13 +13,13 @@ from PyQt6.QtWidgets import QApplication, QProgressDialog, QWidget
 from app.commands import AddGlyphs, GlyphEdit
 from app.document import FontDocument
 from core.capture.names import glyph_identity
-from core.capture.options import DEFAULT_OPTIONS, CaptureOptions
+from core.capture.options import EDITOR_OPTIONS, CaptureOptions
 from core.capture.trace import trace_image
 from core.errors import GlyphsmithError
 
 
 def import_images(
-    parent: QWidget | None, doc: FontDocument, paths: list[Path], options: CaptureOptions = DEFAULT_OPTIONS
+    parent: QWidget | None, doc: FontDocument, paths: list[Path], options: CaptureOptions = EDITOR_OPTIONS
 ) -> tuple[list[str], list[str]]:
     """Trace the images into glyphs. Returns (glyph names imported, one line per file that failed)."""
     progress = QProgressDialog("Tracing images…", "Cancel", 0, len(paths), parent)

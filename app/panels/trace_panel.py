@@ -26,7 +26,7 @@ from PyQt6.QtWidgets import (
 
 from app.background import IMAGE_FILTER, place_image, trace_background
 from core.capture.corners import DETECTORS
-from core.capture.options import CaptureOptions
+from core.capture.options import EDITOR_OPTIONS, CaptureOptions
 from core.errors import GlyphsmithError
 
 INVERT = {"auto": None, "no": False, "yes": True}
@@ -57,7 +57,7 @@ class TracePanel(QDockWidget):
 
         trace_box = QGroupBox("Trace")
         form = QFormLayout(trace_box)
-        defaults = CaptureOptions()
+        defaults = EDITOR_OPTIONS
         self.threshold = QComboBox()
         self.threshold.addItems(["auto", "otsu", "adaptive"])
         self.invert = QComboBox()
@@ -76,6 +76,12 @@ class TracePanel(QDockWidget):
         self.tolerance.setSpecialValueText("auto")
         self.conics = QCheckBox("Conic arcs")
         self.conics.setChecked(defaults.conics)
+        self.rational = QCheckBox("Rational cubics")
+        self.rational.setToolTip("One rational cubic (with tension) where cubics need two or more")
+        self.rational.setChecked(defaults.rational)
+        self.g2 = QCheckBox("G2 joins")
+        self.g2.setToolTip("Curvature-continuous smooth joins where that keeps the outline close")
+        self.g2.setChecked(defaults.continuity == "g2")
         form.addRow("Threshold", self.threshold)
         form.addRow("White on black", self.invert)
         form.addRow("Despeckle (px²)", self.despeckle)
@@ -83,6 +89,8 @@ class TracePanel(QDockWidget):
         form.addRow("Corner angle (°)", self.corner_angle)
         form.addRow("Tolerance (px)", self.tolerance)
         form.addRow(self.conics)
+        form.addRow(self.rational)
+        form.addRow(self.g2)
         self.trace_button = QPushButton("Trace")
         self.trace_button.clicked.connect(self.trace)
         form.addRow(self.trace_button)
@@ -110,6 +118,8 @@ class TracePanel(QDockWidget):
             corner_angle=self.corner_angle.value(),
             tolerance=self.tolerance.value() or None,
             conics=self.conics.isChecked(),
+            rational=self.rational.isChecked(),
+            continuity="g2" if self.g2.isChecked() else "g1",
         )
 
     def place(self, path: Path) -> None:

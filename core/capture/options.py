@@ -48,3 +48,6 @@ class CaptureOptions:
 
 
 DEFAULT_OPTIONS = CaptureOptions()
+# What outlines for the editor are traced with (GLIF and UFO output, the Trace panel, image import): rational
+# cubic segments keep their tension there; SVG output, which has none, uses DEFAULT_OPTIONS.
+EDITOR_OPTIONS = CaptureOptions(rational=True)

@@ -8,9 +8,13 @@ inner weights are true shape freedoms (the Möbius reparameterisation that could
 weights other than 1, digest §2.1), so a G1 rational cubic has four degrees of freedom where a G1 cubic has
 two: it follows a span that a cubic covers only in two or more pieces.
 
-The fit starts from the least-squares cubic of the same points (bezier_fit, its parameters already refined)
-and alternates a damped Gauss-Newton step on (handle lengths or points, log v, log w) at fixed parameters
-with one Newton reparameterisation step on (Q(t) - p) . Q'(t) = 0 (Sarfraz §13.6 for the rational curve).
+The fit starts from the least-squares cubic of the same points (bezier_fit) with v = w = 3. Each round
+reparameterises the points by Newton steps on (Q(t) - p) . Q'(t) = 0 (Sarfraz §13.6, for the rational
+curve) and takes a Levenberg-Marquardt step on (handle lengths or points, log v, log w) that minimises the
+squared distances along the curve normals (tangent-distance minimisation; outside source: Wang, Pottmann
+and Liu 2006 compare it with plain point distances, which converge slowly because shape and parameters
+fight). A fit is kept only if the points are within the tolerance of the curve and the curve within the
+tolerance of the points.
 """
 
 from __future__ import annotations

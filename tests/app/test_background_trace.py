@@ -10,7 +10,7 @@ from PyQt6.QtWidgets import QApplication, QFileDialog, QProgressDialog, QPushBut
 
 from app.dialogs.batch_import import import_images
 from app.document import FontDocument
-from core.model import Font, Glyph
+from core.model import Font, Glyph, NodeType
 
 SHIFT = Qt.KeyboardModifier.ShiftModifier
 
@@ -116,6 +116,17 @@ def test_trace_of_a_disc_gives_curves(qtbot, empty_glyph_window, tmp_path):
     (contour,) = window.canvas.glyph.contours
     assert 2 <= len(contour.nodes) <= 8
     assert all(seg.kind.value != "line" for seg in contour.segments)
+
+
+def test_trace_with_g2_joins_marks_the_smooth_nodes_g2(qtbot, empty_glyph_window, tmp_path):
+    window = empty_glyph_window
+    panel = window.trace_panel
+    assert panel.rational.isChecked() and not panel.g2.isChecked()  # rational cubics on, as for UFO output
+    panel.place(ink_image(tmp_path / "o.png", box=(30, 30, 170, 170), disc=True))
+    panel.g2.setChecked(True)
+    panel.trace()
+    (contour,) = window.canvas.glyph.contours
+    assert all(node.type == NodeType.G2 for node in contour.nodes)  # a circle's arcs meet with one curvature
 
 
 def test_batch_import_names_glyphs_by_file_and_undoes_in_one_step(qtbot, tmp_path):
