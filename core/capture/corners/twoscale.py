@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from core.capture.arclength import cumulative_length, points_at
+from core.capture.arclength import cumulative_length, indices_near, points_at
 from core.capture.corners.base import Corners, make_corners
 from core.capture.small_fits import line_rms, parabola
 
@@ -51,17 +51,19 @@ PAIR_ANGLE = 50.0  # degrees each join of a corner pair turns at least: a binary
 def arc_fits(points: np.ndarray, s: np.ndarray, total: float, i: int, reach: float) -> tuple[float, float]:
     """RMS distances of the points within reach of i to one smooth arc (x and y quadratic in arc length) and
     to two straight arms meeting at i (inf when either side has under three points)."""
-    d = s - s[i]
+    near = indices_near(s, total, i, reach)  # a window round i, not the whole loop
+    d = s[near] - s[i]
     d = (d + 0.5 * total) % total - 0.5 * total
-    near = np.abs(d) <= reach
-    before, after = near & (d <= 0), near & (d >= 0)
-    if before.sum() < 3 or after.sum() < 3:
+    keep = np.abs(d) <= reach
+    near, d = near[keep], d[keep]
+    before, after = near[d <= 0], near[d >= 0]
+    if len(before) < 3 or len(after) < 3:
         return np.inf, np.inf
-    u = d[near] / reach
+    u = d / reach
     v = np.column_stack([np.ones_like(u), u, u * u])
     coef = parabola(u, points[near])
     smooth = float(np.sqrt(((v @ coef - points[near]) ** 2).sum(axis=1).mean()))
-    nb, na = before.sum(), after.sum()
+    nb, na = len(before), len(after)
     corner = np.sqrt((nb * line_rms(points[before]) ** 2 + na * line_rms(points[after]) ** 2) / (nb + na))
     return smooth, float(corner)
 
@@ -100,13 +102,15 @@ def corner_pair(
     Returns the boundary indices of the two joins, the rms distance to those three lines and the rms to the
     best two lines meeting anywhere in reach (None when no such three runs exist).
     """
-    d = s - s[i]
+    window = indices_near(s, total, i, reach)
+    d = s[window] - s[i]
     d = (d + 0.5 * total) % total - 0.5 * total
-    idx = np.flatnonzero(np.abs(d) <= reach)
-    if len(idx) < 6:
+    keep = np.flatnonzero(np.abs(d) <= reach)
+    if len(keep) < 6:
         return None
-    idx = idx[np.argsort(d[idx])]
-    pts, at = points[idx], d[idx]
+    order = keep[np.argsort(d[keep])]
+    idx = window[order]
+    pts, at = points[idx], d[order]
     m = len(pts)
     sse, ang = _run_lines(pts)
     cut = np.arange(2, m - 1)  # a run has at least two points
