@@ -131,7 +131,7 @@ def _newton_and_error(ctrl: np.ndarray, pts_t: np.ndarray, t: np.ndarray, bases)
     den = np.einsum("ij,ij->j", d, d) + np.einsum("ij,ij->j", q, e)
     step = num / np.where(np.abs(den) > 1e-12, den, np.inf)  # no step where the derivative vanishes
     out = np.minimum(np.maximum(t - step, 0.0), 1.0)
-    return np.hypot(q[0], q[1]), np.maximum.accumulate(out)
+    return np.hypot(q[0], q[1]), np.maximum.accumulate(out), q
 
 
 @lru_cache(maxsize=64)
@@ -152,8 +152,24 @@ def distances_to_curve(control: np.ndarray, points: np.ndarray) -> np.ndarray:
     return np.hypot(wx - u * ab[:, 0], wy - u * ab[:, 1]).min(axis=1)
 
 
-def fit_cubic(points, p0, p3, d0=None, d3=None, rounds: int = 4, tolerance: float = 0.0) -> CubicFit:
-    """Fit one cubic from p0 to p3 to the points (p0 and p3 need not be among them)."""
+def _axis_factor(q: np.ndarray, dist: np.ndarray, axes: np.ndarray) -> np.ndarray:
+    """|cos| of the angle between each point's offset from the curve and its crossing axis (floored): the
+    offset divided by it is the offset along the axis, where a boundary point's own uncertainty lies."""
+    along = np.abs(q[0] * axes[:, 0] + q[1] * axes[:, 1])
+    return np.maximum(along / np.maximum(dist, 1e-12), AXIS_FLOOR)
+
+
+AXIS_FLOOR = 0.5  # offsets at more than 60 degrees to the axis count as if at 60
+
+
+def fit_cubic(
+    points, p0, p3, d0=None, d3=None, rounds: int = 4, tolerance: float = 0.0, axes=None
+) -> CubicFit:
+    """Fit one cubic from p0 to p3 to the points (p0 and p3 need not be among them).
+
+    With ``axes`` (a unit vector per point: the axis along which that point is uncertain, e.g. the pixel
+    pair a boundary crossing lies between) the error is measured along those axes.
+    """
     pts = np.asarray(points, float)
     p0 = (float(p0[0]), float(p0[1]))
     p3 = (float(p3[0]), float(p3[1]))
@@ -165,15 +181,19 @@ def fit_cubic(points, p0, p3, d0=None, d3=None, rounds: int = 4, tolerance: floa
     pts_t = np.ascontiguousarray(pts.T)
     t = chord_parameters(np.vstack([p0, pts, p3]))[1:-1]
     best = None
+    factor = None
     for _ in range(rounds + 1):
         bases = _bases(t)
         ctrl = _solve(pts, bases[0], p0, p3, d0, d3)
         # the distance at the point's own parameter bounds the true distance from above: cheap and enough
         # to accept; the true distance is measured once, for the best fit, when that bound is too high
-        err, t_next = _newton_and_error(ctrl, pts_t, t, bases)
+        dist, t_next, q = _newton_and_error(ctrl, pts_t, t, bases)
+        f = _axis_factor(q, dist, axes) if axes is not None else 1.0
+        err = dist / f
         worst = int(np.argmax(err))
         if best is None or err[worst] < best.error:
             best = CubicFit(ctrl, float(err[worst]), worst, t)
+            factor = f
         if best.error <= tolerance:
             return best
         if tolerance > 0 and best.error > 4.0 * tolerance:
@@ -181,6 +201,6 @@ def fit_cubic(points, p0, p3, d0=None, d3=None, rounds: int = 4, tolerance: floa
         t = t_next
     if tolerance > 0 and best.error > 2.5 * tolerance:
         return best
-    err = np.minimum(distances_to_curve(best.control, pts), best.error)
+    err = np.minimum(distances_to_curve(best.control, pts) / factor, best.error)
     worst = int(np.argmax(err))
     return CubicFit(best.control, float(err[worst]), worst, best.t)

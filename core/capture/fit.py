@@ -15,12 +15,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from core.capture.arclength import cumulative_length, points_at
-from core.capture.bezier_fit import fit_cubic
+from core.capture.bezier_fit import AXIS_FLOOR, distances_to_curve, fit_cubic
 from core.capture.boundary import polygon_area
 from core.capture.conic_fit import circle_nodes, fit_circle, fit_conic_weight
 from core.capture.smooth import smooth_boundary
 
 SQRT_HALF = 0.5**0.5
+VERTEX_MIN = 0.5  # px: a few points off their curve by more than this show a vertex, whatever the input
 
 
 @dataclass(slots=True)
@@ -41,6 +42,10 @@ class FitSettings:
     smooth_passes: int
     newton_rounds: int
     conics: bool
+    # binary boundaries: each point stands for a 1-px interval between an ink and a paper centre, so the fit
+    # is judged by its offset along that interval's axis against this (px); None = perpendicular distance
+    # against ``tolerance``
+    axis_tolerance: float | None = None
 
 
 def _unit(v: np.ndarray) -> np.ndarray | None:
@@ -55,6 +60,24 @@ def _tls_line(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
     c = pts.mean(axis=0)
     _, _, vt = np.linalg.svd(pts - c, full_matrices=False)
     return c, vt[0]
+
+
+def crossing_axes(pts: np.ndarray) -> np.ndarray:
+    """Unit axis of the pixel-centre pair each boundary point lies between (core.capture.boundary: a crossing
+    between horizontal neighbours sits on a row of centres, y = k + 1/2; one between vertical neighbours on
+    a column, x = k + 1/2)."""
+    horizontal = np.abs(np.mod(pts[:, 1], 1.0) - 0.5) < 1e-6
+    return np.where(horizontal[:, None], [1.0, 0.0], [0.0, 1.0])
+
+
+def _line_residual(pts: np.ndarray) -> float:
+    """Largest distance of the points from their total least-squares line."""
+    line = _tls_line(pts)
+    if line is None:
+        return 0.0
+    c, d = line
+    w = pts - c
+    return float(np.abs(w[:, 0] * d[1] - w[:, 1] * d[0]).max())
 
 
 def _intersect(c1, d1, c2, d2) -> np.ndarray | None:
@@ -86,15 +109,24 @@ def refine_corner(
     near = 0.8 if settings.tolerance >= 0.3 else 0.4
     far = max(2.0 * settings.scale, near + 2.0)
 
-    def arm(dist: np.ndarray, limit: float) -> np.ndarray:
+    def arm(dist: np.ndarray, limit: float) -> tuple[np.ndarray, np.ndarray] | None:
         # skip the points the pixel grid cut off at both ends; a short edge keeps more of them
         for skip in (near, 0.5 * near):
-            pts = raw[(dist > skip) & (dist < min(far, limit - skip))]
-            if len(pts) >= 3:
+            sel = (dist > skip) & (dist < min(far, limit - skip))
+            if sel.sum() >= 3:
                 break
-        return pts
+        # a straight arm reaches on while a line still fits it: a longer run of pixel steps gives its
+        # direction far better than the few steps next to the corner
+        reach = far
+        while sel.sum() >= 3 and reach < limit - skip:
+            reach *= 1.5
+            longer = (dist > skip) & (dist < min(reach, limit - skip))
+            if _line_residual(raw[longer]) > 0.75 * settings.tolerance:
+                break
+            sel = longer
+        return _tls_line(raw[sel])
 
-    la, lb = _tls_line(arm(ahead, room[1])), _tls_line(arm(behind, room[0]))
+    la, lb = arm(ahead, room[1]), arm(behind, room[0])
     if la is None or lb is None:
         return p
     q = _intersect(la[0], la[1], lb[0], lb[1])
@@ -189,7 +221,8 @@ def extremum_position(raw: np.ndarray, s: np.ndarray, total: float, i: int, tang
     return out
 
 
-def _line_fits(pts: np.ndarray, p0: np.ndarray, p3: np.ndarray, tol: float) -> bool:
+def _line_fits(pts: np.ndarray, p0: np.ndarray, p3: np.ndarray, tol: float, along_axes: bool = False) -> bool:
+    """Do the points lie within tol of the chord p0-p3 (measured along their crossing axes if asked)?"""
     if len(pts) == 0:
         return True
     d = _unit(p3 - p0)
@@ -197,6 +230,8 @@ def _line_fits(pts: np.ndarray, p0: np.ndarray, p3: np.ndarray, tol: float) -> b
         return False
     w = pts - p0
     off = np.abs(w[:, 0] * d[1] - w[:, 1] * d[0])
+    if along_axes:
+        off = off / np.maximum(np.abs(crossing_axes(pts) @ np.array([-d[1], d[0]])), AXIS_FLOOR)
     return float(off.max()) <= tol
 
 
@@ -205,33 +240,37 @@ def fit_span(
 ) -> list[Piece]:
     """Pieces from p0 to p3 through the points, with end tangents d0/d3 (None = free); ``smoothed`` are
     the same points after smoothing (for break points and their tangents)."""
-    tol = settings.tolerance
+    tol = span_tolerance(settings)
+    along = settings.axis_tolerance is not None
     aligned = True
     chord = _unit(p3 - p0)
     if chord is not None:
         for d in (d0, d3):
             if d is not None and float(np.dot(d, chord)) < 0.995:
                 aligned = False
-    if aligned and _line_fits(pts, p0, p3, tol):
+    if aligned and _line_fits(pts, p0, p3, tol, along):
         return [Piece("line", p0, [], {}, smooth_start)]
     unknowns = (1 if d0 is not None else 2) + (1 if d3 is not None else 2)
     if len(pts) < unknowns + 1:  # too few points to solve: handles a third of the chord along the tangents
-        if chord is None or (d0 is None and d3 is None):
-            if chord is None or len(pts) == 0:
-                return [Piece("line", p0, [], {}, smooth_start)]
+        if chord is None or (len(pts) == 0 and d0 is None and d3 is None):
+            return [Piece("line", p0, [], {}, smooth_start)]
+        if d0 is None and d3 is None:
             # a few points off the chord (a serif's end, a notch a pixel or two across): a polygon vertex
             # at the farthest one, as the pixels show it, rather than a line that cuts the feature off
-            w = pts - p0
-            m = int(np.argmax(np.abs(w[:, 0] * chord[1] - w[:, 1] * chord[0])))
-            q = pts[m]
-            return fit_span(pts[:m], p0, q, None, None, settings, smooth_start, depth + 1) + fit_span(
-                pts[m + 1 :], q, p3, None, None, settings, False, depth + 1
-            )
+            v = _vertex_split(pts, p0, p3, d0, d3, settings, smooth_start, depth, _off_chord(pts, p0, chord))
+            return v if v is not None else [Piece("line", p0, [], {}, smooth_start)]
         third = float(np.hypot(*(p3 - p0))) / 3.0
         h1 = p0 + third * (d0 if d0 is not None else chord)
         h2 = p3 - third * (d3 if d3 is not None else chord)
+        ctrl = np.array([p0, h1, h2, p3])
+        dist = distances_to_curve(ctrl, pts)
+        err = dist / (_axis_divisor(pts, p3 - p0) if along else 1.0)
+        if len(pts) and float(err.max()) > tol and float(dist.max()) > VERTEX_MIN and depth <= 12:
+            v = _vertex_split(pts, p0, p3, d0, d3, settings, smooth_start, depth, int(np.argmax(dist)))
+            if v is not None:
+                return v
         return [Piece("cubic", p0, [h1, h2], {}, smooth_start)]
-    fit = fit_cubic(pts, p0, p3, d0, d3, settings.newton_rounds, tol)
+    fit = fit_cubic(pts, p0, p3, d0, d3, settings.newton_rounds, tol, crossing_axes(pts) if along else None)
     if fit.error > tol and settings.conics and d0 is not None and d3 is not None:
         conic = fit_conic_weight(pts, p0, p3, d0, d3)  # an arc may cover what a cubic cannot
         if conic is not None and conic[1] <= tol:
@@ -253,6 +292,36 @@ def fit_span(
     left = fit_span(pts[:m], p0, q, d0, t, settings, smooth_start, depth + 1, sm[:m])
     right = fit_span(pts[m + 1 :], q, p3, t, d3, settings, True, depth + 1, sm[m + 1 :])
     return left + right
+
+
+def _off_chord(pts: np.ndarray, p0: np.ndarray, chord: np.ndarray) -> int:
+    w = pts - p0
+    return int(np.argmax(np.abs(w[:, 0] * chord[1] - w[:, 1] * chord[0])))
+
+
+def _axis_divisor(pts: np.ndarray, chord: np.ndarray) -> np.ndarray:
+    """Per point, what turns a perpendicular distance from a chord into one along the point's crossing axis."""
+    d = _unit(chord)
+    if d is None:
+        return np.ones(len(pts))
+    return np.maximum(np.abs(crossing_axes(pts) @ np.array([-d[1], d[0]])), AXIS_FLOOR)
+
+
+def span_tolerance(settings: FitSettings) -> float:
+    return settings.axis_tolerance if settings.axis_tolerance is not None else settings.tolerance
+
+
+def _vertex_split(pts, p0, p3, d0, d3, settings, smooth_start, depth, m) -> list[Piece]:
+    """Pieces p0 -> pts[m] -> p3 with a corner at pts[m]: what a span of a few points that no curve
+    through its ends explains shows (a serif's end, a notch a pixel or two across)."""
+    q = pts[m]
+    chord = p3 - p0
+    along = float(np.dot(q - p0, chord))
+    if not 0.0 < along < float(np.dot(chord, chord)):  # behind an end (a node set off its own point)
+        return None
+    return fit_span(pts[:m], p0, q, d0, None, settings, smooth_start, depth + 1) + fit_span(
+        pts[m + 1 :], q, p3, None, d3, settings, False, depth + 1
+    )
 
 
 def _end_tangents(piece: Piece, end: np.ndarray) -> tuple[np.ndarray | None, np.ndarray | None]:
@@ -338,7 +407,8 @@ def _fit_boundary(
             far = (np.hypot(*(inner - cpos[k]).T) > cut) & (
                 np.hypot(*(inner - cpos[(k + 1) % len(corners)]).T) > cut
             )
-            if _line_fits(inner[far], cpos[k], cpos[(k + 1) % len(corners)], settings.tolerance):
+            ends = cpos[k], cpos[(k + 1) % len(corners)]
+            if _line_fits(inner[far], *ends, span_tolerance(settings), settings.axis_tolerance is not None):
                 continue  # a straight run between two corners: one line, no extrema inside
             nodes += [
                 (m, extremum_position(raw, s_raw, total_raw, m, d, 2 * h), d)

@@ -19,6 +19,8 @@ from core.capture.structure import clean_pieces, pieces_to_contour
 from core.model import Contour, Glyph
 
 BINARY_TOLERANCE = 0.6  # px: a binary edge is known to +-0.5 px (and a fit is judged on raw points)
+# px along each crossing's axis: the half-pixel interval it stands for, and 0.2 px of slack for the cubics
+BINARY_AXIS_TOLERANCE = 0.7
 GRADED_TOLERANCE = 0.12  # px: gray levels carry the edge to about a tenth of a pixel
 
 
@@ -44,6 +46,7 @@ def settings_for(boundaries: list[Boundary], graded: bool, options: CaptureOptio
         smooth_passes=2 if graded else 8,
         newton_rounds=options.max_newton_rounds,
         conics=options.conics,
+        axis_tolerance=BINARY_AXIS_TOLERANCE if options.tolerance is None and not graded else None,
     )
 
 
