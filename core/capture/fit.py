@@ -10,6 +10,7 @@ every piece is within tolerance. A boundary with no corners that a circle fits b
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -18,6 +19,8 @@ from core.capture.arclength import cumulative_length, points_at
 from core.capture.bezier_fit import AXIS_FLOOR, distances_to_curve, fit_cubic
 from core.capture.boundary import polygon_area
 from core.capture.conic_fit import circle_nodes, fit_circle, fit_conic_weight
+from core.capture.rational_fit import fit_rational
+from core.capture.small_fits import parabola, tls_line
 from core.capture.smooth import smooth_boundary
 
 SQRT_HALF = 0.5**0.5
@@ -28,11 +31,12 @@ VERTEX_MIN = 0.5  # px: a few points off their curve by more than this show a ve
 class Piece:
     """One fitted segment in pixel coordinates: kind, start point, off-curve points, shape parameters."""
 
-    kind: str  # "line", "cubic" or "conic"
+    kind: str  # "line", "cubic", "conic" or "rational_cubic"
     start: np.ndarray
     handles: list[np.ndarray]
     params: dict[str, float]
     smooth_start: bool  # the node at the start joins its neighbours with a common tangent
+    g2: bool = False  # ... and a common curvature (core.capture.g2)
 
 
 @dataclass(frozen=True, slots=True)
@@ -42,6 +46,7 @@ class FitSettings:
     smooth_passes: int
     newton_rounds: int
     conics: bool
+    rational: bool = False  # a Sarfraz rational cubic where it replaces two or more cubics (rational_fit)
     # binary boundaries: each point stands for a 1-px interval between an ink and a paper centre, so the fit
     # is judged by its offset along that interval's axis against this (px); None = perpendicular distance
     # against ``tolerance``
@@ -49,17 +54,8 @@ class FitSettings:
 
 
 def _unit(v: np.ndarray) -> np.ndarray | None:
-    n = float(np.hypot(v[0], v[1]))
+    n = math.hypot(v[0], v[1])
     return v / n if n > 1e-9 else None
-
-
-def _tls_line(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
-    """Total least-squares line (centroid, unit direction) of at least two points."""
-    if len(pts) < 2:
-        return None
-    c = pts.mean(axis=0)
-    _, _, vt = np.linalg.svd(pts - c, full_matrices=False)
-    return c, vt[0]
 
 
 def crossing_axes(pts: np.ndarray) -> np.ndarray:
@@ -72,7 +68,7 @@ def crossing_axes(pts: np.ndarray) -> np.ndarray:
 
 def _line_residual(pts: np.ndarray) -> float:
     """Largest distance of the points from their total least-squares line."""
-    line = _tls_line(pts)
+    line = tls_line(pts)
     if line is None:
         return 0.0
     c, d = line
@@ -124,7 +120,7 @@ def refine_corner(
             if _line_residual(raw[longer]) > 0.75 * settings.tolerance:
                 break
             sel = longer
-        return _tls_line(raw[sel])
+        return tls_line(raw[sel])
 
     la, lb = arm(ahead, room[1]), arm(behind, room[0])
     if la is None or lb is None:
@@ -163,7 +159,8 @@ def run_extrema(
     q = points_at(sm, s, total, np.concatenate([s[run] - h, s[run] + h]))
     der = q[len(run) :] - q[: len(run)]
     found: list[tuple[float, int, np.ndarray]] = []
-    arc = np.mod(s[run] - s[run[0]], total)
+    # arc length along the run; a run round the whole loop (one corner, or none) ends at ``total``, not 0
+    arc = np.concatenate([[0.0], np.cumsum(np.mod(np.diff(s[run]), total))])
     length = arc[-1]
     for axis in (0, 1):
         v = der[:, axis]
@@ -173,7 +170,7 @@ def run_extrema(
             continue
         flips = nz[1:][sign[nz[1:]] != sign[nz[:-1]]]
         prev = nz[:-1][sign[nz[1:]] != sign[nz[:-1]]]
-        pos = 0.5 * (arc[flips] + arc[prev])
+        pos = (0.5 * (arc[flips] + arc[prev])).tolist()
         # clusters of flips closer than 2h
         k = 0
         while k < len(pos):
@@ -211,7 +208,7 @@ def extremum_position(raw: np.ndarray, s: np.ndarray, total: float, i: int, tang
     v = pts[:, across]
     if len(pts) < 5 or np.ptp(u) < 1.0:
         return raw[i].copy()
-    c2, c1, c0 = np.polyfit(u, v, 2)
+    c0, c1, c2 = parabola(u, v).tolist()
     uv = -c1 / (2 * c2) if abs(c2) > 1e-9 else 0.0
     if abs(uv) > 0.5 * w:
         uv = 0.0
@@ -276,6 +273,11 @@ def fit_span(
         if conic is not None and conic[1] <= tol:
             apex, _, w = conic
             return [Piece("conic", p0, [apex], {"weight": w}, smooth_start)]
+    if fit.error > tol and settings.rational:
+        rational = fit_rational(pts, fit, d0, d3, settings.newton_rounds + 4, tol)
+        if rational is not None and rational.error <= tol:
+            handles = [rational.control[1], rational.control[2]]
+            return [Piece("rational_cubic", p0, handles, {"v": rational.v, "w": rational.w}, smooth_start)]
     if fit.error <= tol or depth > 12 or len(pts) < 6:
         return [Piece("cubic", p0, [fit.control[1], fit.control[2]], {}, smooth_start)]
     m = min(max(fit.worst, 2), len(pts) - 3)
@@ -300,7 +302,7 @@ def _off_chord(pts: np.ndarray, p0: np.ndarray, chord: np.ndarray) -> int:
 
 
 def _axis_divisor(pts: np.ndarray, chord: np.ndarray) -> np.ndarray:
-    """Per point, what turns a perpendicular distance from a chord into one along the point's crossing axis."""
+    """Per point, what turns a distance from the chord into one along the point's crossing axis."""
     d = _unit(chord)
     if d is None:
         return np.ones(len(pts))
@@ -415,7 +417,10 @@ def _fit_boundary(
                 for m, d in run_extrema(sm, s, total, run, h)
             ]
     else:
-        run = np.arange(n + 1) % n
+        # start the loop where the tangent is most diagonal: an extremum at the start would be lost
+        tangent = np.roll(sm, -1, axis=0) - np.roll(sm, 1, axis=0)
+        start = int(np.argmax(np.abs(tangent[:, 0] * tangent[:, 1]) / np.maximum((tangent**2).sum(1), 1e-12)))
+        run = (np.arange(n + 1) + start) % n
         ext = run_extrema(sm, s, total, run, h)
         if len(ext) < 2:
             i = int(np.argmin(sm[:, 1]))

@@ -1,17 +1,21 @@
 """``glyphsmith trace IMAGE...``: trace bitmaps into outlines, as SVG or GLIF files or into a UFO.
 
-One command traces the whole batch: a large batch is shared among a pool of worker processes forked once
-the pipeline is imported (``--jobs``), and the main process writes the results in input order. SVG output
+One command traces the whole batch: a large batch is shared among worker processes forked once the pipeline
+is imported (``--jobs``, core.parallel), and the main process writes the results in input order. SVG output
 stays in the image's pixel frame (the trace benchmark reads it); GLIF and UFO output are in font units. A file
 that fails is reported and the batch goes on; the exit status is 1 if any failed, 130 on Ctrl-C. Files are
 written to a temporary sibling and moved into place, so an interrupted batch leaves no half-written file.
+
+Rational cubic fits (``--rational``) are on by default for GLIF and ``--font`` output: the editor keeps each
+segment's tension (v, w) and the outline has a fifth fewer segments at the same tolerance (bench/README.md).
+SVG has no rational form; its writer draws each rational segment as cubics, so they are off for SVG unless
+asked for. ``--g2`` makes smooth joins curvature-continuous where that costs little (core.capture.g2).
 """
 
 from __future__ import annotations
 
-import multiprocessing
+import argparse
 import os
-import signal
 import sys
 import tempfile
 from functools import partial
@@ -19,6 +23,7 @@ from pathlib import Path
 
 from core.capture.options import FITTERS
 from core.errors import GlyphsmithError
+from core.parallel import interrupts_held, ordered_map
 
 HELP = "trace bitmap images (PNG, JPEG, BMP, TIFF, WebP) into glyph outlines"
 MIN_PARALLEL = 8  # images: below this a pool's start-up costs more than it saves
@@ -43,6 +48,18 @@ def add_arguments(parser) -> None:
         default="default",
         help="curve fitter: lines/cubics/conics (default) or A-splines with G1 or G2 joins",
     )
+    parser.add_argument(
+        "--rational",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="Sarfraz rational cubics where one replaces two or more cubics (default: on for GLIF and "
+        "--font, where the editor keeps their tension; off for SVG, which has no rational form)",
+    )
+    parser.add_argument(
+        "--g2",
+        action="store_true",
+        help="curvature-continuous (G2) smooth joins: nodes slide along their handle lines (marked g2)",
+    )
     parser.add_argument("--threshold", choices=("auto", "otsu", "adaptive"), default="auto")
     parser.add_argument("--em-px", type=float, help="pixels per em (default: the ink box sets the size)")
     parser.add_argument("--baseline-px", type=float, help="image row of the baseline (with --em-px)")
@@ -55,16 +72,18 @@ def add_arguments(parser) -> None:
 
 
 def write_atomic(path: Path, data: str) -> None:
-    """Write text to a temporary sibling and move it over ``path``: never a half-written file."""
+    """Write text to a temporary sibling and move it over ``path``: never a half-written file, and no
+    temporary left behind by a Ctrl-C (held off from creating the temporary until it is moved)."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    with interrupts_held():
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as f:
+                f.write(data)
+            os.replace(tmp, path)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
 
 
 class _Progress:
@@ -97,6 +116,8 @@ def _options(args):
     if args.corners:
         kw["corner_method"] = args.corners
     kw["fitter"] = args.fitter
+    kw["continuity"] = "g2" if args.g2 else "g1"
+    kw["rational"] = args.rational if args.rational is not None else bool(args.format == "glif" or args.font)
     if args.em_px is not None:
         kw["em_px"] = args.em_px
     if args.baseline_px is not None:
@@ -145,52 +166,28 @@ def trace_file(image: str, options, fmt: str, for_font: bool):
         return None, None, message
 
 
-def _worker_start() -> None:
-    """Workers leave Ctrl-C to the main process, which stops the pool (no traceback from each worker)."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    if hasattr(signal, "pthread_sigmask"):
-        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
-
-
-def _results(images: list[str], work, jobs: int):
-    """Results of ``work`` over the images, in input order: in this process, or from a pool of ``jobs``
-    forked workers (fork: they inherit the imported pipeline instead of importing it again)."""
-    if jobs <= 1:
-        yield from map(work, images)
-        return
-    context = multiprocessing.get_context(
-        "fork" if "fork" in multiprocessing.get_all_start_methods() else None
-    )
-    mask = hasattr(signal, "pthread_sigmask")
-    if mask:  # a Ctrl-C while the workers start reaches the main process only, once the pool exists
-        old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-    try:
-        pool = context.Pool(jobs, initializer=_worker_start)
-    finally:
-        if mask:
-            signal.pthread_sigmask(signal.SIG_SETMASK, old)
-    try:
-        yield from pool.imap(work, images)
-    except BaseException:  # Ctrl-C, an unexpected error, or the caller stopping early: no worker outlives it
-        pool.terminate()
-        pool.join()
-        raise
-    pool.close()
-    pool.join()
+def _lost(image: str):
+    return None, None, f"{Path(image).name}: the worker process tracing it died"
 
 
 def run(args) -> int:
-    import core.capture.svg
-    import core.capture.trace  # noqa: F401  (imported before the workers fork, so they need not)
+    with interrupts_held():  # a Ctrl-C now stops the command cleanly once the imports are done
+        import core.capture.svg
+        import core.capture.trace  # noqa: F401  (imported before the workers fork, so they need not)
 
-    if args.format == "glif" or args.font:
-        import core.capture.names
-        import core.io.ufo  # noqa: F401
+        if args.format == "glif" or args.font:
+            import core.capture.names
+            import core.io.ufo  # noqa: F401
 
     options = _options(args)
     out_dir = Path(args.out_dir)
     work = partial(trace_file, options=options, fmt=args.format, for_font=bool(args.font))
-    results = _results(args.images, work, job_count(args.jobs, len(args.images)))
+    jobs = job_count(args.jobs, len(args.images))
+    if jobs > 1:  # the batch is split among processes: OpenCV's own threads would only compete with them
+        import cv2
+
+        cv2.setNumThreads(1)
+    results = ordered_map(work, args.images, jobs, lost=_lost)
     traced = []
     failed = 0
     progress = _Progress(len(args.images))
@@ -210,13 +207,9 @@ def run(args) -> int:
             elif glyph is not None:
                 traced.append(glyph)
             progress.update(k, path.name)
-    except KeyboardInterrupt:
-        progress.close()
-        print("glyphsmith trace: interrupted", file=sys.stderr)
-        return 130
     finally:
-        results.close()
-    progress.close()
+        results.close()  # stops the workers, also on Ctrl-C (core.cli reports that, exit status 130)
+        progress.close()
     if args.font and traced:
         from core.capture.ufo_insert import insert_glyphs
 
