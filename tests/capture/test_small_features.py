@@ -50,3 +50,25 @@ def test_a_round_counter_runs_against_its_outer_contour():
     outer, hole = trace_contours(img)[0]
     signs = [np.sign(polygon_area(np.array([n.pos for n in c.nodes]))) for c in (outer, hole)]
     assert signs[0] == -signs[1]  # nonzero filling leaves the counter empty
+
+
+def test_the_inner_tip_of_a_v_is_found_from_its_straight_arms():
+    misses = []
+    for dx in (0.0, 0.35, 0.7):
+        for dy in (0.0, 0.4):
+            for half in (0.28, 0.36):
+                # a V of two strokes 4.5 px wide: its inner notch is a sharp tip the pixel centres do not
+                # reach, where only the arms' long runs of pixel steps tell where they meet
+                x, y, h = 20.0 + dx, 30.0 + dy, 22.0
+                poly = [
+                    (x - h * half - 3.2, y - h),
+                    (x - h * half + 1.3, y - h),
+                    (x, y),
+                    (x + h * half - 1.3, y - h),
+                    (x + h * half + 3.2, y - h),
+                    (x + 1.2, y + 6.0),
+                    (x - 1.2, y + 6.0),
+                ]
+                contours, _ = trace_contours(_sampled(poly))
+                misses.append(_distance_to_trace(np.array([x, y]), contours))
+    assert np.mean(misses) < 1.0
