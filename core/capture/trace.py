@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from core.capture.binarize import Binary, binarize
-from core.capture.boundary import Boundary, trace_boundaries
+from core.capture.boundary import Boundary, notch_rate, trace_boundaries
 from core.capture.corners import detect_corners
 from core.capture.fit import FitSettings, Piece, fit_boundary
 from core.capture.g2 import harmonise
@@ -22,6 +22,10 @@ from core.model import Contour, Glyph
 BINARY_TOLERANCE = 0.6  # px: a binary edge is known to +-0.5 px (and a fit is judged on raw points)
 # px along each crossing's axis: the half-pixel interval it stands for, and 0.2 px of slack for the cubics
 BINARY_AXIS_TOLERANCE = 0.7
+# A binary image with more than ROUGH_NOTCHES notches per 100 px of boundary (boundary.notch_rate) was
+# resampled or is noisy: its edge is quantised twice and known to about +-0.8 px (bench/trace-degrade.md).
+ROUGH_NOTCHES = 0.2
+ROUGH_TOLERANCE = 0.8
 GRADED_TOLERANCE = 0.12  # px: gray levels carry the edge to about a tenth of a pixel
 G2_MAX_CHANGE = 2.0  # tolerances: how far a G2 node slide may move the pieces either side from their fit
 
@@ -37,11 +41,15 @@ def feature_scale(boundaries: list[Boundary]) -> float:
 
 
 def settings_for(boundaries: list[Boundary], graded: bool, options: CaptureOptions) -> FitSettings:
-    tol = (
-        options.tolerance
-        if options.tolerance is not None
-        else (GRADED_TOLERANCE if graded else BINARY_TOLERANCE)
-    )
+    axis_tol = None  # clean binary pixels only: each crossing then stands for one exact 1-px interval
+    if options.tolerance is not None:
+        tol = options.tolerance
+    elif graded:
+        tol = GRADED_TOLERANCE
+    elif notch_rate(boundaries) > ROUGH_NOTCHES:
+        tol = ROUGH_TOLERANCE
+    else:
+        tol, axis_tol = BINARY_TOLERANCE, BINARY_AXIS_TOLERANCE
     return FitSettings(
         tolerance=tol,
         scale=feature_scale(boundaries),
@@ -49,7 +57,7 @@ def settings_for(boundaries: list[Boundary], graded: bool, options: CaptureOptio
         newton_rounds=options.max_newton_rounds,
         conics=options.conics,
         rational=options.rational,
-        axis_tolerance=BINARY_AXIS_TOLERANCE if options.tolerance is None and not graded else None,
+        axis_tolerance=axis_tol,
     )
 
 
