@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from core.capture.arclength import cumulative_length, points_at
+from core.capture.arclength import cumulative_length, indices_near, points_at
 from core.capture.bezier_fit import AXIS_FLOOR, distances_to_curve, fit_cubic
 from core.capture.boundary import polygon_area
 from core.capture.conic_fit import circle_nodes, fit_circle, fit_conic_weight
@@ -24,6 +24,7 @@ from core.capture.small_fits import parabola, tls_line
 from core.capture.smooth import smooth_boundary
 
 SQRT_HALF = 0.5**0.5
+ARM_REACH = 6.0  # a straight corner arm reaches on up to this many times the detector's own arm
 VERTEX_MIN = 0.5  # px: a few points off their curve by more than this show a vertex, whatever the input
 
 
@@ -99,11 +100,13 @@ def refine_corner(
     the two corners of a serif or a bar end each get their own edge, not the turn beyond it.
     """
     p = raw[i]
-    d = s - s[i]
-    ahead = np.mod(d, total)
-    behind = np.mod(-d, total)
     near = 0.8 if settings.tolerance >= 0.3 else 0.4
     far = max(2.0 * settings.scale, near + 2.0)
+    longest = min(ARM_REACH * far, 0.5 * total)  # how far a straight arm may reach on
+    window = indices_near(s, total, i, longest)  # the arms lie within that of the corner
+    d = s[window] - s[i]
+    ahead = np.mod(d, total)
+    behind = np.mod(-d, total)
 
     def arm(dist: np.ndarray, limit: float) -> tuple[np.ndarray, np.ndarray] | None:
         # skip the points the pixel grid cut off at both ends; a short edge keeps more of them
@@ -114,13 +117,13 @@ def refine_corner(
         # a straight arm reaches on while a line still fits it: a longer run of pixel steps gives its
         # direction far better than the few steps next to the corner
         reach = far
-        while sel.sum() >= 3 and reach < limit - skip:
+        while sel.sum() >= 3 and reach < min(limit - skip, longest):
             reach *= 1.5
-            longer = (dist > skip) & (dist < min(reach, limit - skip))
-            if _line_residual(raw[longer]) > 0.75 * settings.tolerance:
+            longer = (dist > skip) & (dist < min(reach, limit - skip, longest))
+            if _line_residual(raw[window[longer]]) > 0.75 * settings.tolerance:
                 break
             sel = longer
-        return tls_line(raw[sel])
+        return tls_line(raw[window[sel]])
 
     la, lb = arm(ahead, room[1]), arm(behind, room[0])
     if la is None or lb is None:
@@ -200,9 +203,10 @@ def extremum_position(raw: np.ndarray, s: np.ndarray, total: float, i: int, tang
     """Where the boundary near point i peaks along the normal of an axis-aligned tangent: the vertex of a
     least-squares parabola through the raw points within arc length w (a binary staircase's flat top says
     little on its own; the parabola pools the points around it)."""
-    d = np.abs(s - s[i])
+    window = indices_near(s, total, i, w)
+    d = np.abs(s[window] - s[i])
     d = np.minimum(d, total - d)
-    pts = raw[d <= w]
+    pts = raw[window[d <= w]]
     along, across = (0, 1) if abs(tangent[0]) > 0.5 else (1, 0)
     u = pts[:, along] - raw[i, along]
     v = pts[:, across]
