@@ -49,7 +49,7 @@ from core.model import (
     Node,
     Segment,
 )
-from core.model.contour import NodeType, SegmentKind
+from core.model.contour import NO_LABEL, NodeType, SegmentKind
 from core.model.pens import (
     IMPLIED_NODE,
     SPLINE_KINDS,
@@ -323,7 +323,7 @@ def _stored_contours(
                 )
                 return from_points.contours
         for contour, labels in zip(contours, from_points.labels, strict=True):
-            if any(a is not None or b is not None for a, b in labels):
+            if any(label != NO_LABEL for label in labels):
                 label_points(contour, labels)
     except (ValueError, TypeError, KeyError, IndexError, AttributeError) as exc:
         messages.append(

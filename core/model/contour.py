@@ -18,6 +18,7 @@ Point = tuple[float, float]
 # A UFO point's identifier and name (either may be None): kept so that what other tools attach to points
 # (public.objectLibs entries, TrueType instructions, names) survives a round trip.
 PointLabel = tuple[str | None, str | None]
+NO_LABEL: PointLabel = (None, None)
 
 
 class NodeType(StrEnum):
@@ -74,16 +75,17 @@ class Segment:
 
     ``point_labels``: the (identifier, name) of each off-curve or intermediate .glif point this segment
     writes before its end node (its handles, or for the kinds drawn as cubics the points of those cubics),
-    as read; empty when none had any. They are written back only while the count still matches.
+    as read; empty when none had any. They are written back only while the count still matches. A tuple,
+    so that the many segments without labels share the empty one (no per-segment list for the collector).
     """
 
     kind: SegmentKind = SegmentKind.LINE
     handles: list[Point] = field(default_factory=list)
     params: dict[str, float] = field(default_factory=dict)
-    point_labels: list[PointLabel] = field(default_factory=list)
+    point_labels: tuple[PointLabel, ...] = ()
 
     def copy(self) -> Segment:
-        return Segment(self.kind, list(self.handles), dict(self.params), list(self.point_labels))
+        return Segment(self.kind, list(self.handles), dict(self.params), self.point_labels)
 
 
 @dataclass(slots=True)
@@ -171,7 +173,7 @@ class Contour:
                 raise ValueError(f"no reverser registered for {s.kind} segments (see register_reverser)")
             flipped = reverser(nodes[(k + 1) % n].pos, nodes[k].pos, s)
             if len(flipped.handles) == len(s.handles):
-                flipped.point_labels = list(reversed(s.point_labels))
+                flipped.point_labels = s.point_labels[::-1]
             out.append(flipped)
         return Contour(nodes, out, self.closed, dict(self.params), self.identifier)
 

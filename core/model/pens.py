@@ -28,7 +28,7 @@ from typing import Any
 from fontTools.pens.basePen import decomposeSuperBezierSegment
 from fontTools.pens.pointPen import AbstractPointPen, PointToSegmentPen, SegmentToPointPen
 
-from core.model.contour import Contour, Node, NodeType, Point, PointLabel, Segment, SegmentKind
+from core.model.contour import NO_LABEL, Contour, Node, NodeType, Point, PointLabel, Segment, SegmentKind
 from core.model.glyph import Component, Glyph
 
 # Contour params key marking a node that stands for TrueType's implied on-curve point (see module doc).
@@ -135,7 +135,7 @@ def _labels_by_slot(contour: Contour, slots: list[Slot]) -> list[PointLabel]:
             labels.append((node.identifier, node.name))
         else:
             seg_labels = contour.segments[i].point_labels
-            labels.append(seg_labels[k] if len(seg_labels) == drawn[i] else (None, None))
+            labels.append(seg_labels[k] if len(seg_labels) == drawn[i] else NO_LABEL)
     return labels
 
 
@@ -153,7 +153,7 @@ def label_points(contour: Contour, labels: Sequence[PointLabel]) -> None:
             inner.setdefault(i, []).append(label)
     for i, seg in enumerate(contour.segments):
         got = inner.get(i, [])
-        seg.point_labels = got if any(a is not None or b is not None for a, b in got) else []
+        seg.point_labels = tuple(got) if any(label != NO_LABEL for label in got) else ()
 
 
 def spline_cubics(contour: Contour) -> dict[int, list[Any]]:
@@ -213,10 +213,11 @@ class ModelPointPen(AbstractPointPen):
         self.labels: list[list[PointLabel]] = []
         self._points: list[PenPoint] | None = None
         self._labels: list[PointLabel] = []
+        self._labelled = False  # whether any point of the current path has an identifier or a name
         self._identifier: str | None = None
 
     def beginPath(self, identifier: str | None = None, **kwargs: Any) -> None:
-        self._points, self._labels, self._identifier = [], [], identifier
+        self._points, self._labels, self._identifier, self._labelled = [], [], identifier, False
 
     def addPoint(
         self,
@@ -230,7 +231,11 @@ class ModelPointPen(AbstractPointPen):
         if self._points is None:
             raise ValueError("addPoint outside beginPath/endPath")
         self._points.append(((pt[0], pt[1]), segmentType, bool(smooth)))
-        self._labels.append((identifier, name))
+        if identifier is None and name is None:
+            self._labels.append(NO_LABEL)  # shared, so that unlabelled points allocate nothing
+        else:
+            self._labels.append((identifier, name))
+            self._labelled = True
 
     def endPath(self) -> None:
         if self._points is None:
@@ -238,7 +243,7 @@ class ModelPointPen(AbstractPointPen):
         if self._points:
             contour = contour_from_points(self._points)
             contour.identifier = self._identifier
-            if any(a is not None or b is not None for a, b in self._labels):
+            if self._labelled:
                 # a curve of more than two handles draws back as several cubics: its labels cannot be placed
                 with contextlib.suppress(ValueError):
                     label_points(contour, self._labels)

@@ -58,12 +58,10 @@ def test_identifiers_and_point_names_reach_the_model(rich_ufo):
         ("p2", None),
         ("p3", None),
     ]
-    assert closed.segments[1].point_labels == [("h1", None), (None, "tail")]
-    assert closed.segments[2].point_labels == [] and closed.segments[0].point_labels == []
-    assert off_start.leading_offcurves == 2 and off_start.segments[-1].point_labels == [
-        ("s0", None),
-        (None, None),
-    ]
+    assert closed.segments[1].point_labels == (("h1", None), (None, "tail"))
+    assert closed.segments[2].point_labels == () and closed.segments[0].point_labels == ()
+    assert off_start.leading_offcurves == 2
+    assert off_start.segments[-1].point_labels == (("s0", None), (None, None))
     assert [x.identifier for x in a.anchors] == ["a0", None]
     assert a.guidelines[0].identifier == "g0"
     aacute = read_font(rich_ufo).glyphs["aacute"]
