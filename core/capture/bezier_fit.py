@@ -189,26 +189,30 @@ def distances_to_polyline(poly: np.ndarray, points: np.ndarray) -> np.ndarray:
     return np.hypot(wx - u * ab[:, 0], wy - u * ab[:, 1]).min(axis=1)
 
 
-def _worst_distance(control: np.ndarray, points: np.ndarray, own: np.ndarray) -> tuple[float, int]:
-    """The largest of min(polyline distance, max(own)) over the points, and its first index.
+def _worst_distance(
+    control: np.ndarray, points: np.ndarray, own: np.ndarray, factor=1.0
+) -> tuple[float, int]:
+    """The largest of min(polyline distance / factor, max(own)) over the points, and its first index.
 
-    ``own`` are the distances to the curve at each point's own parameter. A point's polyline distance is at
-    most its own distance plus the polyline's sag (an m-segment chord polygon of a cubic strays at most
-    |Q''| / (8 m^2) <= 6 max |second difference| / (8 m^2) from it), so points are measured in order of
-    falling bound until the worst value found beats the bound of every point not yet measured: the answer of
-    measuring them all, ties included, for a fraction of the work.
+    ``own`` are the distances to the curve at each point's own parameter (divided by ``factor``, a number
+    or one per point). A point's polyline distance is at most its own distance plus the polyline's sag (an
+    m-segment chord polygon of a cubic strays at most |Q''| / (8 m^2) <= 6 max |second difference| / (8 m^2)
+    from it), so points are measured in order of falling bound until the worst value found beats the bound
+    of every point not yet measured: the answer of measuring them all, ties included, for a fraction of the
+    work.
     """
     m = _polyline_segments(len(points))
     cap = float(own.max())
     second = control[:-2] - 2.0 * control[1:-1] + control[2:]
     sag = 0.75 * float(np.hypot(second[:, 0], second[:, 1]).max()) / (m * m) + 1e-9
-    bound = np.minimum(own + sag, cap)
+    factor = np.broadcast_to(np.asarray(factor, float), own.shape)
+    bound = np.minimum(own + sag / factor, cap)
     order = np.argsort(-bound, kind="stable")
     n = len(order)
     k = min(n, 8)
     while True:
         idx = order[:k]
-        v = np.minimum(distances_to_curve(control, points[idx], m), cap)
+        v = np.minimum(distances_to_curve(control, points[idx], m) / factor[idx], cap)
         top = float(v.max())
         if k == n or top > bound[order[k]]:
             return top, int(idx[v == top].min())
@@ -265,11 +269,6 @@ def fit_cubic(
             t = _newton_step(t, *rows)
     else:
         if not (tolerance > 0 and best[1] > 2.5 * tolerance):
-            if axes is None:
-                error, worst = _worst_distance(best[0], pts, best[4])
-            else:
-                along = np.minimum(distances_to_curve(best[0], pts) / best[5], best[1])
-                worst = int(np.argmax(along))
-                error = float(along[worst])
+            error, worst = _worst_distance(best[0], pts, best[4], best[5])
             best = (best[0], error, worst, best[3], best[4], best[5])
     return CubicFit(best[0] + origin, best[1], best[2], best[3])
