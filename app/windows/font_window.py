@@ -21,24 +21,17 @@ from app.recent import add_recent_file, clear_recent_files, recent_files
 from app.shortcuts import set_shortcut
 from app.windows.glyph_grid import GlyphGrid
 from app.windows.glyph_window import GlyphWindow
+from core.commands.info import layers_summary
 from core.errors import GlyphsmithError
 from core.io import open_font
 from core.io.ufo import write_font
-from core.model import Font, Glyph
+from core.model import Glyph
 
 FONT_FILTER = "Fonts (*.ufo *.otf *.ttf);;UFO (*.ufo);;OpenType (*.otf *.ttf)"
 BINARY_FILTER = "OpenType (*.otf *.ttf)"
 
 # Open font windows; a window leaves this set when it closes.
 WINDOWS: set[FontWindow] = set()
-
-
-def layers_text(font: Font) -> str:
-    """The font's layers for the status bar, or "" when it has only the one that is edited."""
-    if not font.layers:
-        return ""
-    others = ", ".join(f"{layer.name} ({len(layer.glyphs)})" for layer in font.layers)
-    return f"Layers: {font.default_layer.name} (edited); kept as they are: {others}"
 
 
 def load_document(path: Path) -> FontDocument:
@@ -81,7 +74,7 @@ class FontWindow(QMainWindow):
         self._update_title()
         self.setWindowModified(doc.modified)
         # Other layers are kept on saving but not shown or edited anywhere else: name them here.
-        self.layers_label = QLabel(layers_text(doc.font))
+        self.layers_label = QLabel(f"Layers: {layers_summary(doc.font)}" if doc.font.layers else "")
         self.layers_label.setToolTip(
             "Only the default layer is edited and exported; the others are saved as they were read."
         )

@@ -37,7 +37,15 @@ def describe(font: Font) -> list[tuple[str, str]]:
         ("segments", f"{sum(segments.values())}: " + ", ".join(f"{segments[k]} {k}" for k in SegmentKind)),
         ("nodes", f"{sum(nodes.values())}: " + ", ".join(f"{nodes[t]} {t}" for t in NodeType)),
         ("kerning pairs", str(len(font.kerning))),
+        ("layers", layers_summary(font)),
     ]
+
+
+def layers_summary(font: Font) -> str:
+    """The default layer (the one edited and exported) and the others with their glyph counts."""
+    counts = [(layer.name, len(layer.glyphs)) for layer in font.layers]
+    others = "".join(f", {name} ({n} glyph{'' if n == 1 else 's'}, kept)" for name, n in counts)
+    return f"{font.default_layer.name} (edited){others}"
 
 
 def _num(value: float) -> str:

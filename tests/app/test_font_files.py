@@ -197,8 +197,9 @@ def test_editing_a_glyph_and_saving_keeps_what_the_edit_did_not_touch(
     glyph window and the font saved; the .glif differs only in the points moved, nothing else in the UFO."""
     before = ufo_fields(rich_ufo)
     window = show(qtbot, fw.load_document(rich_ufo))
-    assert "foreground (edited)" in window.layers_label.text()
-    assert "public.background (1), sketches (1)" in window.layers_label.text()
+    assert window.layers_label.text() == (
+        "Layers: foreground (edited), public.background (1 glyph, kept), sketches (1 glyph, kept)"
+    )
     glyph_window = window.open_glyph("a")
     qtbot.waitExposed(glyph_window)
     canvas = glyph_window.canvas

@@ -34,6 +34,13 @@ def test_convert_ufo_to_ufo_keeps_every_field(rich_ufo, tmp_path, ufo_fields, ca
     assert differences(ufo_fields(rich_ufo), ufo_fields(tmp_path / "out.ufo")) == {}
 
 
+def test_info_names_the_layers(rich_ufo, capsys):
+    assert cli_main(["info", str(rich_ufo)]) == 0
+    line = next(s for s in capsys.readouterr().out.splitlines() if s.startswith("layers:"))
+    expected = "foreground (edited), public.background (1 glyph, kept), sketches (1 glyph, kept)"
+    assert line.split(":", 1)[1].strip() == expected
+
+
 def test_layers_reach_the_model_apart_from_the_edited_glyphs(rich_ufo):
     font = read_font(rich_ufo)
     assert (font.default_layer.name, font.default_layer.color) == ("foreground", "0,0.5,1,1")
