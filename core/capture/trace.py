@@ -20,6 +20,8 @@ from core.capture.structure import clean_pieces, pieces_to_contour
 from core.model import Contour, Glyph
 
 BINARY_TOLERANCE = 0.6  # px: a binary edge is known to +-0.5 px (and a fit is judged on raw points)
+# px along each crossing's axis: the half-pixel interval it stands for, and 0.2 px of slack for the cubics
+BINARY_AXIS_TOLERANCE = 0.7
 # A binary image with more than ROUGH_NOTCHES notches per 100 px of boundary (boundary.notch_rate) was
 # resampled or is noisy: its edge is quantised twice and known to about +-0.8 px (bench/trace-degrade.md).
 ROUGH_NOTCHES = 0.2
@@ -39,12 +41,15 @@ def feature_scale(boundaries: list[Boundary]) -> float:
 
 
 def settings_for(boundaries: list[Boundary], graded: bool, options: CaptureOptions) -> FitSettings:
+    axis_tol = None  # clean binary pixels only: each crossing then stands for one exact 1-px interval
     if options.tolerance is not None:
         tol = options.tolerance
     elif graded:
         tol = GRADED_TOLERANCE
+    elif notch_rate(boundaries) > ROUGH_NOTCHES:
+        tol = ROUGH_TOLERANCE
     else:
-        tol = ROUGH_TOLERANCE if notch_rate(boundaries) > ROUGH_NOTCHES else BINARY_TOLERANCE
+        tol, axis_tol = BINARY_TOLERANCE, BINARY_AXIS_TOLERANCE
     return FitSettings(
         tolerance=tol,
         scale=feature_scale(boundaries),
@@ -52,6 +57,7 @@ def settings_for(boundaries: list[Boundary], graded: bool, options: CaptureOptio
         newton_rounds=options.max_newton_rounds,
         conics=options.conics,
         rational=options.rational,
+        axis_tolerance=axis_tol,
     )
 
 
