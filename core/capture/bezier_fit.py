@@ -215,8 +215,24 @@ def _worst_distance(control: np.ndarray, points: np.ndarray, own: np.ndarray) ->
         k = min(n, 2 * k)
 
 
-def fit_cubic(points, p0, p3, d0=None, d3=None, rounds: int = 4, tolerance: float = 0.0) -> CubicFit:
-    """Fit one cubic from p0 to p3 to the points (p0 and p3 need not be among them)."""
+AXIS_FLOOR = 0.5  # offsets at more than 60 degrees to a point's axis count as if at 60
+
+
+def _axis_factor(qx: np.ndarray, qy: np.ndarray, dist: np.ndarray, axes: np.ndarray) -> np.ndarray:
+    """|cos| of the angle between each point's offset (qx, qy) from the curve and its axis, floored: the
+    offset divided by it is the offset along the axis, where a boundary point's own uncertainty lies."""
+    along = np.abs(qx * axes[:, 0] + qy * axes[:, 1])
+    return np.maximum(along / np.maximum(dist, 1e-12), AXIS_FLOOR)
+
+
+def fit_cubic(
+    points, p0, p3, d0=None, d3=None, rounds: int = 4, tolerance: float = 0.0, axes=None
+) -> CubicFit:
+    """Fit one cubic from p0 to p3 to the points (p0 and p3 need not be among them).
+
+    With ``axes`` (a unit vector per point: the axis along which that point is uncertain, e.g. the pixel
+    pair a boundary crossing lies between) errors are offsets along those axes.
+    """
     origin = np.array([float(p0[0]), float(p0[1])])
     pts = np.asarray(points, float) - origin
     p3 = (float(p3[0]) - origin[0], float(p3[1]) - origin[1])
@@ -230,7 +246,7 @@ def fit_cubic(points, p0, p3, d0=None, d3=None, rounds: int = 4, tolerance: floa
     pts_t = np.ascontiguousarray(pts.T)
     ones_pts = np.column_stack([np.ones(len(pts)), pts])
     t = chord_parameters(np.vstack([p0, pts, p3]))[1:-1]
-    best = None  # (control, error, worst, t, distances) of the best round
+    best = None  # (control, error, worst, t, distances, axis factors) of the best round
     for k in range(rounds + 1):
         powers = _powers(t)
         ctrl = _solve(powers, ones_pts, p0, p3, d0, d3, chord)
@@ -238,15 +254,22 @@ def fit_cubic(points, p0, p3, d0=None, d3=None, rounds: int = 4, tolerance: floa
         # to accept; the true distance is measured once, for the best fit, when that bound is too high
         rows = _residuals(ctrl, pts_t, powers)
         err = np.hypot(rows[0], rows[1])
+        factor = 1.0 if axes is None else _axis_factor(rows[0], rows[1], err, axes)
+        err = err / factor
         worst = int(np.argmax(err))
         if best is None or err[worst] < best[1]:
-            best = (ctrl, float(err[worst]), worst, t, err)
+            best = (ctrl, float(err[worst]), worst, t, err, factor)
         if best[1] <= tolerance or (tolerance > 0 and best[1] > 4.0 * tolerance):
             break  # good enough; or hopeless: the caller splits, refining the parameters would not rescue it
         if k < rounds:
             t = _newton_step(t, *rows)
     else:
         if not (tolerance > 0 and best[1] > 2.5 * tolerance):
-            error, worst = _worst_distance(best[0], pts, best[4])
-            best = (best[0], error, worst, best[3], best[4])
+            if axes is None:
+                error, worst = _worst_distance(best[0], pts, best[4])
+            else:
+                along = np.minimum(distances_to_curve(best[0], pts) / best[5], best[1])
+                worst = int(np.argmax(along))
+                error = float(along[worst])
+            best = (best[0], error, worst, best[3], best[4], best[5])
     return CubicFit(best[0] + origin, best[1], best[2], best[3])
