@@ -69,7 +69,7 @@ def fit(
 ) -> list[Piece]:
     """Stage 5 with the fitter the options name."""
     if options.fitter == "default":
-        return fit_boundary(points, corners, settings, 0.8 * options.corner_angle)
+        return fit_boundary(points, corners, settings, options.corner_angle)
     if options.fitter in FITTERS:
         from core.capture.aspline_fit import fit_boundary_aspline
 
