@@ -57,11 +57,13 @@ def circle_nodes(centre: np.ndarray, radius: float) -> list[tuple[np.ndarray, np
     return list(zip(nodes, apexes, strict=True))
 
 
-def conic_points(p0, apex, p2, w: float, t: np.ndarray) -> np.ndarray:
+def conic_points(p0, apex, p2, w, t: np.ndarray) -> np.ndarray:
+    """Points of the conic at parameters t (n,) -> (n, 2); for weights w of shape (k,), (k, n, 2)."""
     s = 1.0 - t
+    w = np.asarray(w, float)[..., None]
     b0, b1, b2 = s * s, 2 * w * s * t, t * t
     den = b0 + b1 + b2
-    return (np.outer(b0, p0) + np.outer(b1, apex) + np.outer(b2, p2)) / den[:, None]
+    return (b0[..., None] * p0 + b1[..., None] * apex + b2[..., None] * p2) / den[..., None]
 
 
 def fit_conic_weight(points, p0, p2, d0, d2) -> tuple[np.ndarray, float, float] | None:
@@ -79,25 +81,29 @@ def fit_conic_weight(points, p0, p2, d0, d2) -> tuple[np.ndarray, float, float] 
     apex = p0 + t0 * d0
     pts = np.asarray(points, float)
     dense = np.linspace(0.0, 1.0, 129)
-    best = None
-    for w in np.geomspace(0.1, 3.0, 25):
-        curve = conic_points(p0, apex, p2, w, dense)
-        dev = _max_deviation(pts, curve)
-        if best is None or dev < best[1]:
-            best = (w, dev)
-    lo, hi = best[0] / 1.15, best[0] * 1.15
+
+    def deviations(weights) -> np.ndarray:  # max deviation of the conic of each weight, all at once
+        return _max_deviations(pts, conic_points(p0, apex, p2, weights, dense))
+
+    coarse = np.geomspace(0.1, 3.0, 25)
+    best = coarse[int(np.argmin(deviations(coarse)))]  # the first of equal deviations, as a scan keeps
+    lo, hi = best / 1.15, best * 1.15
     for _ in range(12):  # golden-section refinement of the weight
         m1, m2 = lo + 0.382 * (hi - lo), lo + 0.618 * (hi - lo)
-        e1 = _max_deviation(pts, conic_points(p0, apex, p2, m1, dense))
-        e2 = _max_deviation(pts, conic_points(p0, apex, p2, m2, dense))
+        e1, e2 = deviations([m1, m2])
         lo, hi = (lo, m2) if e1 < e2 else (m1, hi)
     w = 0.5 * (lo + hi)
-    return apex, _max_deviation(pts, conic_points(p0, apex, p2, w, dense)), float(w)
+    return apex, float(deviations([w])[0]), float(w)
 
 
-def _max_deviation(pts: np.ndarray, polyline: np.ndarray) -> float:
-    """Max distance of the points to a dense polyline (distance to its vertices, fine enough at 129)."""
+def _max_deviations(pts: np.ndarray, polylines: np.ndarray) -> np.ndarray:
+    """Max distance of the points to each dense polyline (k, m, 2) (distance to its vertices, fine enough at
+    129), a few polylines at a time so the (points x vertices) arrays stay small."""
     if len(pts) == 0:
-        return 0.0
-    d2 = ((pts[:, None, :] - polyline[None, :, :]) ** 2).sum(axis=2)
-    return float(np.sqrt(d2.min(axis=1)).max())
+        return np.zeros(len(polylines))
+    step = max(1, 60_000 // (len(pts) * polylines.shape[1]))
+    out = []
+    for k in range(0, len(polylines), step):
+        d2 = ((pts[None, :, None, :] - polylines[k : k + step, None, :, :]) ** 2).sum(axis=3)
+        out.append(np.sqrt(d2.min(axis=2)).max(axis=1))
+    return np.concatenate(out)

@@ -20,7 +20,7 @@ from core.capture.bezier_fit import AXIS_FLOOR, distances_to_curve, fit_cubic
 from core.capture.boundary import polygon_area
 from core.capture.conic_fit import circle_nodes, fit_circle, fit_conic_weight
 from core.capture.rational_fit import fit_rational
-from core.capture.small_fits import parabola, tls_line
+from core.capture.small_fits import parabola, tls_line, tls_residual
 from core.capture.smooth import smooth_boundary
 
 SQRT_HALF = 0.5**0.5
@@ -67,16 +67,6 @@ def crossing_axes(pts: np.ndarray) -> np.ndarray:
     return np.where(horizontal[:, None], [1.0, 0.0], [0.0, 1.0])
 
 
-def _line_residual(pts: np.ndarray) -> float:
-    """Largest distance of the points from their total least-squares line."""
-    line = tls_line(pts)
-    if line is None:
-        return 0.0
-    c, d = line
-    w = pts - c
-    return float(np.abs(w[:, 0] * d[1] - w[:, 1] * d[0]).max())
-
-
 def _intersect(c1, d1, c2, d2) -> np.ndarray | None:
     cross = d1[0] * d2[1] - d1[1] * d2[0]
     if abs(cross) < 0.2:  # nearly parallel arms (< ~12 deg apart): no reliable meeting point
@@ -120,7 +110,7 @@ def refine_corner(
         while sel.sum() >= 3 and reach < min(limit - skip, longest):
             reach *= 1.5
             longer = (dist > skip) & (dist < min(reach, limit - skip, longest))
-            if _line_residual(raw[window[longer]]) > 0.75 * settings.tolerance:
+            if tls_residual(raw[window[longer]]) > 0.75 * settings.tolerance:
                 break
             sel = longer
         return tls_line(raw[window[sel]])

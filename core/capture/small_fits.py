@@ -13,28 +13,42 @@ import math
 import numpy as np
 
 
-def _scatter(pts: np.ndarray) -> tuple[np.ndarray, float, float, float]:
-    """Centroid and the entries (xx, xy, yy) of the scatter matrix about it."""
+def _scatter(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, float, float]:
+    """Centroid, the offsets x and y from it, and the entries (xx, xy, yy) of the scatter matrix about it."""
     c = pts.sum(axis=0) / len(pts)  # the mean (np.mean's own arithmetic, without its overhead)
     dx, dy = pts[:, 0] - c[0], pts[:, 1] - c[1]
-    return c, float(dx @ dx), float(dx @ dy), float(dy @ dy)
+    return c, dx, dy, float(dx @ dx), float(dx @ dy), float(dy @ dy)
+
+
+def _direction(a: float, b: float, d: float) -> np.ndarray:
+    """Unit eigenvector of the larger eigenvalue of the symmetric [[a b] [b d]]."""
+    big = 0.5 * (a + d) + math.hypot(0.5 * (a - d), b)
+    # from whichever row of (S - big I) is the better conditioned
+    v = (big - d, b) if a >= d else (b, big - a)
+    n = math.hypot(*v)
+    return np.array([v[0] / n, v[1] / n]) if n > 0 else np.array([1.0, 0.0])
 
 
 def tls_line(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
     """Total least-squares line (centroid, unit direction) of at least two points."""
     if len(pts) < 2:
         return None
-    c, a, b, d = _scatter(pts)
-    big = 0.5 * (a + d) + math.hypot(0.5 * (a - d), b)  # the larger eigenvalue
-    # its eigenvector, from whichever row of (S - big I) is the better conditioned
-    v = (big - d, b) if a >= d else (b, big - a)
-    n = math.hypot(*v)
-    return c, (np.array([v[0] / n, v[1] / n]) if n > 0 else np.array([1.0, 0.0]))
+    c, _, _, a, b, d = _scatter(pts)
+    return c, _direction(a, b, d)
+
+
+def tls_residual(pts: np.ndarray) -> float:
+    """Largest distance of the points from their total least-squares line (0 for fewer than two)."""
+    if len(pts) < 2:
+        return 0.0
+    _, dx, dy, a, b, d = _scatter(pts)
+    u = _direction(a, b, d)
+    return float(np.abs(dx * u[1] - dy * u[0]).max())
 
 
 def line_rms(pts: np.ndarray) -> float:
     """Root-mean-square distance of the points to their total least-squares line."""
-    _, a, b, d = _scatter(pts)
+    _, _, _, a, b, d = _scatter(pts)
     small = max(0.5 * (a + d) - math.hypot(0.5 * (a - d), b), 0.0)  # the smaller eigenvalue
     return math.sqrt(small / len(pts))
 
