@@ -16,6 +16,9 @@ from app.document import FontDocument
 from core.model import FontInfo, Glyph, Layer
 
 GLYPH_FIELDS = [f.name for f in fields(Glyph)]
+# Font lib keys (UFO 3 public keys) whose values name glyphs: lists of names, and maps keyed by name.
+GLYPH_NAME_LISTS = ("public.skipExportGlyphs",)
+GLYPH_NAME_MAPS = ("public.postscriptNames", "public.openTypeCategories")
 
 
 def assign_glyph(target: Glyph, state: Glyph) -> None:
@@ -105,8 +108,10 @@ class DeleteGlyphs(QUndoCommand):
 
 
 def rename_glyph(doc: FontDocument, old: str, new: str, layers: list[Layer] | None = None) -> list[Layer]:
-    """Rename a glyph everywhere the font refers to it: glyph order, components, kerning, groups, and its
-    namesakes in ``layers`` (by default the other layers that have it and not the new name); return those."""
+    """Rename a glyph everywhere the font refers to it: glyph order, components, kerning, groups, the font
+    lib's public lists and maps of glyph names (skipExportGlyphs, postscriptNames, openTypeCategories), and
+    its namesakes in ``layers`` (by default the other layers that have it and not the new name); return
+    those."""
     font = doc.font
     font.glyphs = _renamed(font.glyphs, old, new)
     if layers is None:
@@ -120,6 +125,11 @@ def rename_glyph(doc: FontDocument, old: str, new: str, layers: list[Layer] | No
                 component.base = new
     font.kerning = {(new if a == old else a, new if b == old else b): v for (a, b), v in font.kerning.items()}
     font.groups = {k: [new if n == old else n for n in v] for k, v in font.groups.items()}
+    for key, names in list(font.lib.items()):
+        if key in GLYPH_NAME_LISTS and isinstance(names, list):
+            font.lib[key] = [new if n == old else n for n in names]
+        elif key in GLYPH_NAME_MAPS and isinstance(names, dict):
+            font.lib[key] = {(new if n == old else n): v for n, v in names.items()}
     doc.glyphListChanged.emit()
     return layers
 

@@ -222,16 +222,27 @@ def test_editing_a_glyph_and_saving_keeps_what_the_edit_did_not_touch(
     ]
 
 
-def test_renaming_a_glyph_renames_it_in_the_other_layers_and_undo_restores(qtbot, windows, rich_ufo):
+def test_renaming_a_glyph_renames_it_in_the_other_layers_and_the_font_lib_and_undo_restores(
+    qtbot, windows, rich_ufo
+):
     window = show(qtbot, fw.load_document(rich_ufo))
     doc = window.doc
     from app.commands import RenameGlyph
 
-    doc.undo_stack.push(RenameGlyph(doc, "a", "a.ss01"))
-    assert [sorted(layer.glyphs) for layer in doc.font.layers] == [["a.ss01"], ["b"]]
-    assert doc.font.layers[0].glyphs["a.ss01"].name == "a.ss01"
+    doc.undo_stack.push(RenameGlyph(doc, "a.alt", "a.ss01"))
+    doc.undo_stack.push(RenameGlyph(doc, "a", "a.ss02"))
+    assert [sorted(layer.glyphs) for layer in doc.font.layers] == [["a.ss02"], ["b"]]
+    assert doc.font.layers[0].glyphs["a.ss02"].name == "a.ss02"
+    lib = doc.font.lib  # still left out of exports, still with its PostScript name
+    assert lib["public.skipExportGlyphs"] == ["a.ss01"] and lib["public.postscriptNames"] == {
+        "a.ss01": "uni0061.alt"
+    }
+    doc.undo_stack.undo()
     doc.undo_stack.undo()
     assert [sorted(layer.glyphs) for layer in doc.font.layers] == [["a"], ["b"]]
+    assert lib["public.skipExportGlyphs"] == ["a.alt"] and lib["public.postscriptNames"] == {
+        "a.alt": "uni0061.alt"
+    }
 
 
 def test_font_info_dialog_accepted_unchanged_changes_nothing(qtbot, windows, rich_ufo):
