@@ -131,7 +131,55 @@ def refine_corner(
     q = _intersect(la[0], la[1], lb[0], lb[1])
     if q is None or np.hypot(*(q - p)) > max(1.5, 0.6 * settings.scale):
         return p
-    return q
+    if settings.axis_tolerance is None:
+        return q
+    # binary pixels: the corner may not move where its two edges would put a pixel centre beside it on the
+    # wrong side (a notch's last paper pixel inside the ink): it stops short, towards the detected point
+    near_i = window[(ahead < far) | (behind < far)]
+    ink, paper = _centres_beside(raw, near_i)
+    for lam in (1.0, 0.75, 0.5, 0.25):
+        c = p + lam * (q - p)
+        local = (np.hypot(*(ink - c).T) < 1.5) | (np.hypot(*(ink - p).T) < 1.5)
+        local_p = (np.hypot(*(paper - c).T) < 1.5) | (np.hypot(*(paper - p).T) < 1.5)
+        if _corner_keeps(lb[0], c, la[0], ink[local], paper[local_p]):
+            return c
+    return p
+
+
+def _centres_beside(raw: np.ndarray, idx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The ink and the paper pixel centre either side of each boundary point idx (binary crossings: half a
+    pixel along the crossing axis; ink lies on the left of travel, as core.capture.boundary orients it)."""
+    n = len(raw)
+    pts = raw[idx]
+    travel = raw[(idx + 1) % n] - raw[(idx - 1) % n]
+    left = np.column_stack([travel[:, 1], -travel[:, 0]])  # left of travel on screen (y down)
+    half = 0.5 * crossing_axes(pts)
+    side = np.sign((half * left).sum(axis=1))[:, None]
+    return pts + side * half, pts - side * half
+
+
+def _corner_keeps(a: np.ndarray, c: np.ndarray, b: np.ndarray, ink: np.ndarray, paper: np.ndarray) -> bool:
+    """Does the path a -> c -> b keep the ink centres on its left and the paper centres on its right (each
+    judged by the nearer of its two edges)?"""
+    for pts, want in ((ink, 1.0), (paper, -1.0)):
+        if len(pts) == 0:
+            continue
+        best = np.full(len(pts), np.inf)
+        side = np.zeros(len(pts))
+        for u, v in ((a, c), (c, b)):
+            e = v - u
+            ll = max(float(e @ e), 1e-12)
+            w = pts - u
+            t = np.clip((w @ e) / ll, 0.0, 1.0)
+            dist = np.hypot(*(w - t[:, None] * e).T)
+            # left of travel on screen (y down) is where e x w < 0
+            s = -np.sign(e[0] * w[:, 1] - e[1] * w[:, 0])
+            closer = dist < best
+            best = np.where(closer, dist, best)
+            side = np.where(closer, s, side)
+        if np.any(side * want < 0):
+            return False
+    return True
 
 
 def corner_room(s: np.ndarray, total: float, corners: np.ndarray) -> list[tuple[float, float]]:

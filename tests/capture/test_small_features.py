@@ -72,3 +72,32 @@ def test_the_inner_tip_of_a_v_is_found_from_its_straight_arms():
                 contours, _ = trace_contours(_sampled(poly))
                 misses.append(_distance_to_trace(np.array([x, y]), contours))
     assert np.mean(misses) < 1.0
+
+
+def _centres_inside(contours, shape) -> np.ndarray:
+    """Pixel centres inside the traced outline (contours XOR-ed: counters run inside outer contours)."""
+    h, w = shape
+    inside = np.zeros(shape, bool)
+    for k in contours:
+        poly = np.vstack([c.flatten(0.01)[:-1] for c in build_contour(k)]).astype(np.float32)
+        inside ^= np.array(
+            [[cv2.pointPolygonTest(poly, (x + 0.5, y + 0.5), False) > 0 for x in range(w)] for y in range(h)]
+        )
+    return inside
+
+
+def test_pixel_centres_beside_a_corner_stay_on_their_side():
+    """A stem and a bowl meet in a notch narrower than a pixel: the corner placed where the edges meet must
+    not swallow the notch's last paper centre (or cut off an ink centre) next to it."""
+    ys, xs = np.mgrid[0:48, 0:40] + 0.5
+    wrong = 0
+    for stem in (3.3, 3.7, 4.1):
+        for cx in (19.2, 19.6, 20.1):
+            for top in (8.6, 9.3):
+                r = np.hypot(xs - cx, (ys - 18.3) * 1.1)
+                ink = ((r <= 9.4) & (r >= 5.6)) | ((xs >= 8) & (xs <= 8 + stem) & (ys >= top) & (ys <= 44))
+                contours, _ = trace_contours(np.where(ink, 0, 255).astype(np.uint8))
+                corners = np.array([n.pos for c in contours for n in c.nodes if n.type == "corner"])
+                near = np.hypot(xs[..., None] - corners[:, 0], ys[..., None] - corners[:, 1]).min(axis=-1) < 1.5
+                wrong += int(((_centres_inside(contours, ink.shape) != ink) & near).sum())
+    assert wrong <= 4  # over the 18 shapes (18 before corners were held to the pixels)
