@@ -98,6 +98,7 @@ def test_pixel_centres_beside_a_corner_stay_on_their_side():
                 ink = ((r <= 9.4) & (r >= 5.6)) | ((xs >= 8) & (xs <= 8 + stem) & (ys >= top) & (ys <= 44))
                 contours, _ = trace_contours(np.where(ink, 0, 255).astype(np.uint8))
                 corners = np.array([n.pos for c in contours for n in c.nodes if n.type == "corner"])
-                near = np.hypot(xs[..., None] - corners[:, 0], ys[..., None] - corners[:, 1]).min(axis=-1) < 1.5
+                gap = np.hypot(xs[..., None] - corners[:, 0], ys[..., None] - corners[:, 1])
+                near = gap.min(axis=-1) < 1.5
                 wrong += int(((_centres_inside(contours, ink.shape) != ink) & near).sum())
     assert wrong <= 4  # over the 18 shapes (18 before corners were held to the pixels)
