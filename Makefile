@@ -4,6 +4,9 @@ PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+# Bytecode of the project's own sources, written once: an editable install gets none from pip, and with
+# PYTHONDONTWRITEBYTECODE set every command would compile core/ again (~60 ms of each start-up).
+COMPILE := $(BIN)/python -m compileall -q core app
 # Debian packages: Qt's xcb platform plugin needs the xcb-* libraries for a real window; Xvfb runs the
 # window test; DejaVu and TeX Gyre are the real fonts of the round-trip tests; potrace is the tracing peer.
 DEBS := libxcb-cursor0 libxcb-icccm4 libxcb-keysyms1 libxcb-image0 libxcb-render-util0 libxcb-xinerama0 \
@@ -15,6 +18,7 @@ $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/pip install -q --upgrade pip
 	$(BIN)/pip install -q -e '.[dev]'
+	$(COMPILE)
 	touch $(STAMP)
 
 venv: $(STAMP)
@@ -41,6 +45,7 @@ lint: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/pip install -q -e '.[dev,bench]'
+	$(COMPILE)
 	for f in bench/bench_*.py; do echo "== $$f"; $(BIN)/python $$f || exit 1; done
 
 clean:
