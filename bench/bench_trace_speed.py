@@ -120,8 +120,8 @@ def batch_figures(images: list[np.ndarray], repeat: int = 3) -> None:
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     print(f"  (load average {load:.2f} on {os.cpu_count()} CPUs during the runs)")
     if sys.flags.dont_write_bytecode and not any(Path("core/capture/__pycache__").glob("trace.*.pyc")):
-        print("  (no bytecode for core/ and PYTHONDONTWRITEBYTECODE set: each start-up compiles it; make bench")
-        print("   writes it first)")
+        print("  (no bytecode for core/ and PYTHONDONTWRITEBYTECODE set: each start-up compiles it;")
+        print("   make bench writes it first)")
 
 
 def main() -> int:
