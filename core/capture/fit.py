@@ -26,6 +26,7 @@ from core.capture.smooth import smooth_boundary
 SQRT_HALF = 0.5**0.5
 ARM_REACH = 6.0  # a straight corner arm reaches on up to this many times the detector's own arm
 VERTEX_MIN = 0.5  # px: a few points off their curve by more than this show a vertex, whatever the input
+CUT_TIP = 1.5  # px: no vertex this close to a corner, where the pixel grid cut the corner's tip off
 
 
 @dataclass(slots=True)
@@ -321,6 +322,8 @@ def _vertex_split(pts, p0, p3, d0, d3, settings, smooth_start, depth, m) -> list
     """Pieces p0 -> pts[m] -> p3 with a corner at pts[m]: what a span of a few points that no curve
     through its ends explains shows (a serif's end, a notch a pixel or two across)."""
     q = pts[m]
+    if (d0 is None and np.hypot(*(q - p0)) < CUT_TIP) or (d3 is None and np.hypot(*(q - p3)) < CUT_TIP):
+        return None  # the pixels a corner's own tip leaves beside it, not a second corner
     chord = p3 - p0
     along = float(np.dot(q - p0, chord))
     if not 0.0 < along < float(np.dot(chord, chord)):  # behind an end (a node set off its own point)

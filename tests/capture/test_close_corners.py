@@ -52,3 +52,15 @@ def test_slanted_stem_on_a_thin_foot_serif_keeps_all_its_corners():
     nodes = _corner_nodes(trace_contours(_render(outline, (60, 50)))[0])
     for x, y in outline:
         assert np.hypot(*(nodes - (x, y)).T).min() < 0.75, (x, y)
+
+
+def test_a_sharp_crotch_is_one_corner():
+    """Where a bowl meets a stem at a sharp angle (the crotch of a 'b' at 150 px per em) the pixels thin out
+    before the tip: one corner node there, not a second at the last inked pixel."""
+    h, w = 140, 110
+    ys, xs = np.mgrid[0:h, 0:w] + 0.5
+    r = np.hypot(xs - 60.0, ys - 90.0)
+    ink = ((xs >= 20) & (xs < 32) & (ys >= 10) & (ys < 122)) | ((r <= 32) & (r >= 20))
+    nodes = _corner_nodes(trace_contours(np.where(ink, 0, 255).astype(np.uint8))[0])
+    tip = (32.0, 90.0 - np.sqrt(32.0**2 - 28.0**2))
+    assert np.sum(np.hypot(*(nodes - tip).T) < 2.5) == 1
