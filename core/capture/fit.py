@@ -20,12 +20,13 @@ from core.capture.bezier_fit import AXIS_FLOOR, distances_to_curve, fit_cubic
 from core.capture.boundary import polygon_area
 from core.capture.conic_fit import circle_nodes, fit_circle, fit_conic_weight
 from core.capture.rational_fit import fit_rational
-from core.capture.small_fits import parabola, tls_line
+from core.capture.small_fits import parabola, tls_line, tls_residual
 from core.capture.smooth import smooth_boundary
 
 SQRT_HALF = 0.5**0.5
 ARM_REACH = 6.0  # a straight corner arm reaches on up to this many times the detector's own arm
 VERTEX_MIN = 0.5  # px: a few points off their curve by more than this show a vertex, whatever the input
+CUT_TIP = 1.5  # px: no vertex this close to a corner, where the pixel grid cut the corner's tip off
 
 
 @dataclass(slots=True)
@@ -65,16 +66,6 @@ def crossing_axes(pts: np.ndarray) -> np.ndarray:
     a column, x = k + 1/2)."""
     horizontal = np.abs(np.mod(pts[:, 1], 1.0) - 0.5) < 1e-6
     return np.where(horizontal[:, None], [1.0, 0.0], [0.0, 1.0])
-
-
-def _line_residual(pts: np.ndarray) -> float:
-    """Largest distance of the points from their total least-squares line."""
-    line = tls_line(pts)
-    if line is None:
-        return 0.0
-    c, d = line
-    w = pts - c
-    return float(np.abs(w[:, 0] * d[1] - w[:, 1] * d[0]).max())
 
 
 def _intersect(c1, d1, c2, d2) -> np.ndarray | None:
@@ -120,7 +111,7 @@ def refine_corner(
         while sel.sum() >= 3 and reach < min(limit - skip, longest):
             reach *= 1.5
             longer = (dist > skip) & (dist < min(reach, limit - skip, longest))
-            if _line_residual(raw[window[longer]]) > 0.75 * settings.tolerance:
+            if tls_residual(raw[window[longer]]) > 0.75 * settings.tolerance:
                 break
             sel = longer
         return tls_line(raw[window[sel]])
@@ -369,6 +360,8 @@ def _vertex_split(pts, p0, p3, d0, d3, settings, smooth_start, depth, m) -> list
     """Pieces p0 -> pts[m] -> p3 with a corner at pts[m]: what a span of a few points that no curve
     through its ends explains shows (a serif's end, a notch a pixel or two across)."""
     q = pts[m]
+    if (d0 is None and np.hypot(*(q - p0)) < CUT_TIP) or (d3 is None and np.hypot(*(q - p3)) < CUT_TIP):
+        return None  # the pixels a corner's own tip leaves beside it, not a second corner
     chord = p3 - p0
     along = float(np.dot(q - p0, chord))
     if not 0.0 < along < float(np.dot(chord, chord)):  # behind an end (a node set off its own point)
