@@ -183,10 +183,11 @@ def run(args) -> int:
     out_dir = Path(args.out_dir)
     work = partial(trace_file, options=options, fmt=args.format, for_font=bool(args.font))
     jobs = job_count(args.jobs, len(args.images))
-    if jobs > 1:  # the batch is split among processes: OpenCV's own threads would only compete with them
-        import cv2
+    # OpenCV's own threads cost more than they save on glyph-sized images (connected components: 0.25 against
+    # 0.3-0.45 ms per glyph at 150 ppem), and a batch with workers already keeps every CPU busy
+    import cv2
 
-        cv2.setNumThreads(1)
+    cv2.setNumThreads(1)
     results = ordered_map(work, args.images, jobs, lost=_lost)
     traced = []
     failed = 0
