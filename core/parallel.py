@@ -70,6 +70,9 @@ def ordered_map(
         yield from map(func, items)
         return
     context = multiprocessing.get_context("fork")
+    import gc
+
+    gc.freeze()  # what exists now stays out of the collector: workers then share those pages, not copy them
     workers: dict[Any, Any] = {}  # pipe -> process
     held: dict[Any, int] = {}  # pipe -> the item number it is working on
     done: dict[int, Any] = {}
