@@ -20,7 +20,11 @@ import tempfile
 import time
 from pathlib import Path
 
-import numpy as np
+os.environ.setdefault(
+    "OPENBLAS_NUM_THREADS", "1"
+)  # as glyphsmith trace runs the pipeline (core.commands.trace)
+
+import numpy as np  # noqa: E402
 
 from core.capture.binarize import binarize
 from core.capture.fit import fit_boundary

@@ -21,9 +21,15 @@ import tempfile
 from functools import partial
 from pathlib import Path
 
-from core.capture.options import FITTERS
-from core.errors import GlyphsmithError
-from core.parallel import interrupts_held, ordered_map
+# The pipeline's matrix products are tiny (a few rows by tens of points): OpenBLAS's threads only spin beside
+# them (2.5 CPU ms per glyph and 60 ms of start-up at 150 ppem), and a batch runs in parallel processes
+# instead. OpenBLAS reads this when numpy loads, so it is set before the pipeline is imported; a value the
+# user set is kept.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+from core.capture.options import FITTERS  # noqa: E402
+from core.errors import GlyphsmithError  # noqa: E402
+from core.parallel import interrupts_held, ordered_map  # noqa: E402
 
 HELP = "trace bitmap images (PNG, JPEG, BMP, TIFF, WebP) into glyph outlines"
 MIN_PARALLEL = 8  # images: below this a pool's start-up costs more than it saves
