@@ -20,9 +20,8 @@ import tempfile
 import time
 from pathlib import Path
 
-os.environ.setdefault(
-    "OPENBLAS_NUM_THREADS", "1"
-)  # as glyphsmith trace runs the pipeline (core.commands.trace)
+# single-threaded OpenBLAS, as glyphsmith trace runs the pipeline (core.commands.trace)
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
