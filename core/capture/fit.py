@@ -11,7 +11,7 @@ every piece is within tolerance. A boundary with no corners that a circle fits b
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -52,6 +52,9 @@ class FitSettings:
     # is judged by its offset along that interval's axis against this (px); None = perpendicular distance
     # against ``tolerance``
     axis_tolerance: float | None = None
+    # pixels sampled at their centres, corners not rounded by the image itself: a refined corner may not put
+    # a pixel centre beside it on the wrong side (core.capture.trace decides, from corner_moves)
+    hold_corners: bool = False
 
 
 def _unit(v: np.ndarray) -> np.ndarray | None:
@@ -131,7 +134,7 @@ def refine_corner(
     q = _intersect(la[0], la[1], lb[0], lb[1])
     if q is None or np.hypot(*(q - p)) > max(1.5, 0.6 * settings.scale):
         return p
-    if settings.axis_tolerance is None:
+    if not settings.hold_corners:
         return q
     # binary pixels: the corner may not move where its two edges would put a pixel centre beside it on the
     # wrong side (a notch's last paper pixel inside the ink): it stops short, towards the detected point
@@ -180,6 +183,20 @@ def _corner_keeps(a: np.ndarray, c: np.ndarray, b: np.ndarray, ink: np.ndarray, 
         if np.any(side * want < 0):
             return False
     return True
+
+
+def corner_moves(points: np.ndarray, corners: np.ndarray, settings: FitSettings) -> np.ndarray:
+    """How far refinement moves each corner from its detected boundary point (px), the pixels not held."""
+    raw = np.asarray(points, float)
+    if len(corners) == 0:
+        return np.zeros(0)
+    s, total = cumulative_length(raw)
+    free = replace(settings, hold_corners=False)
+    moved = [
+        refine_corner(raw, s, total, int(i), free, r) - raw[int(i)]
+        for i, r in zip(corners, corner_room(s, total, corners), strict=True)
+    ]
+    return np.hypot(*np.array(moved).T)
 
 
 def corner_room(s: np.ndarray, total: float, corners: np.ndarray) -> list[tuple[float, float]]:

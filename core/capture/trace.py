@@ -6,12 +6,14 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from core.capture.binarize import Binary, binarize
 from core.capture.boundary import Boundary, notch_rate, trace_boundaries
 from core.capture.corners import detect_corners
-from core.capture.fit import FitSettings, Piece, fit_boundary
+from core.capture.fit import FitSettings, Piece, corner_moves, fit_boundary
 from core.capture.g2 import harmonise
 from core.capture.load import load_image
 from core.capture.options import DEFAULT_OPTIONS, FITTERS, CaptureOptions
@@ -26,6 +28,10 @@ BINARY_AXIS_TOLERANCE = 0.7
 # resampled or is noisy: its edge is quantised twice and known to about +-0.8 px (bench/trace-degrade.md).
 ROUGH_NOTCHES = 0.2
 ROUGH_TOLERANCE = 0.8
+# px: sampling at pixel centres cuts a sharp corner by about half a pixel, so refinement moves corners that
+# far; when it moves them further (median over the image), the image itself rounded them (blur, ink spread)
+# and the straight arms are a better witness than the pixels beside the corner
+SAMPLED_CORNER_MOVE = 0.85
 GRADED_TOLERANCE = 0.12  # px: gray levels carry the edge to about a tenth of a pixel
 G2_MAX_CHANGE = 2.0  # tolerances: how far a G2 node slide may move the pieces either side from their fit
 
@@ -109,10 +115,15 @@ def trace_pieces(
     if not boundaries:
         return [], (dark.shape[1], dark.shape[0])
     settings = settings_for(boundaries, binary.graded, options)
+    corners = [detect(b.points, settings, options) for b in boundaries]
+    if settings.axis_tolerance is not None:
+        pairs = zip(boundaries, corners, strict=True)
+        moves = np.concatenate([corner_moves(b.points, c, settings) for b, c in pairs])
+        if len(moves) and float(np.median(moves)) <= SAMPLED_CORNER_MOVE:
+            settings = replace(settings, hold_corners=True)
     out = []
-    for b in boundaries:
-        corners = detect(b.points, settings, options)
-        pieces = structure(fit(b.points, corners, settings, options), settings, options)
+    for b, c in zip(boundaries, corners, strict=True):
+        pieces = structure(fit(b.points, c, settings, options), settings, options)
         if len(pieces) >= 2 or (pieces and pieces[0].kind != "line"):
             out.append(pieces)
     return out, (dark.shape[1], dark.shape[0])

@@ -102,3 +102,18 @@ def test_pixel_centres_beside_a_corner_stay_on_their_side():
                 near = gap.min(axis=-1) < 1.5
                 wrong += int(((_centres_inside(contours, ink.shape) != ink) & near).sum())
     assert wrong <= 4  # over the 18 shapes (18 before corners were held to the pixels)
+
+
+def test_corners_an_image_rounded_are_restored_from_their_straight_edges():
+    """A blurred scan rounds every corner off by a pixel or more: there the straight edges, not the pixels
+    beside the corner, say where it is (pixel centres are held only where sampling alone cut the corner)."""
+    for angle in (0.0, 12.0, 27.0):
+        box = cv2.boxPoints(((80.3, 79.6), (70.0, 50.0), angle))
+        fine = np.zeros((1280, 1280), np.uint8)
+        cv2.fillPoly(fine, [np.round(box * 8 * 16).astype(np.int32)], 255, cv2.LINE_8, shift=4)
+        coverage = fine.reshape(160, 8, 160, 8).mean(axis=(1, 3)).astype(np.float32) / 255.0
+        ink = cv2.GaussianBlur(coverage, (0, 0), 1.5) >= 0.5
+        (contour,), _ = trace_contours(np.where(ink, 0, 255).astype(np.uint8))
+        corners = np.array([n.pos for n in contour.nodes if n.type == "corner"])
+        assert len(corners) == 4
+        assert max(float(np.hypot(*(corners - p).T).min()) for p in box) < 0.8
