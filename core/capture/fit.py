@@ -68,7 +68,7 @@ def crossing_axes(pts: np.ndarray) -> np.ndarray:
     between horizontal neighbours sits on a row of centres, y = k + 1/2; one between vertical neighbours on
     a column, x = k + 1/2)."""
     horizontal = np.abs(np.mod(pts[:, 1], 1.0) - 0.5) < 1e-6
-    return np.where(horizontal[:, None], [1.0, 0.0], [0.0, 1.0])
+    return np.column_stack([horizontal, ~horizontal]).astype(float)
 
 
 def _intersect(c1, d1, c2, d2) -> np.ndarray | None:
