@@ -32,7 +32,7 @@ from core.capture.load import load_image
 from core.capture.options import DEFAULT_OPTIONS
 from core.capture.structure import clean_pieces, pieces_to_contour
 from core.capture.svg import contours_to_svg
-from core.capture.trace import boundaries_of, detect, settings_for
+from core.capture.trace import boundaries_of, detect_all, settings_for
 
 FONT_DIRS = ["/usr/share/fonts/truetype/dejavu", "/usr/share/fonts/dejavu", "/usr/local/share/fonts"]
 PPEM = 150
@@ -71,7 +71,7 @@ def trace_timed(image: np.ndarray, times: dict[str, list[float]]) -> None:
     boundaries = boundaries_of(binary)
     marks.append(time.process_time())
     settings = settings_for(boundaries, binary.graded, DEFAULT_OPTIONS)
-    corners = [detect(b.points, settings, DEFAULT_OPTIONS) for b in boundaries]
+    corners, settings = detect_all(boundaries, settings, DEFAULT_OPTIONS)
     marks.append(time.process_time())
     turn = 0.8 * DEFAULT_OPTIONS.corner_angle
     contours = [

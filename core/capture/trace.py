@@ -76,6 +76,20 @@ def detect(points: np.ndarray, settings: FitSettings, options: CaptureOptions) -
     return detect_corners(points, method=options.corner_method, **params).indices
 
 
+def detect_all(
+    boundaries: list[Boundary], settings: FitSettings, options: CaptureOptions
+) -> tuple[list[np.ndarray], FitSettings]:
+    """Stage 4 on every boundary: the corner indices of each, and the settings the fit then uses (on clean
+    binary pixels corners are held to the pixel centres beside them unless the image rounded its corners)."""
+    corners = [detect(b.points, settings, options) for b in boundaries]
+    if settings.axis_tolerance is not None:
+        pairs = zip(boundaries, corners, strict=True)
+        moves = np.concatenate([corner_moves(b.points, c, settings) for b, c in pairs])
+        if len(moves) and float(np.median(moves)) <= SAMPLED_CORNER_MOVE:
+            settings = replace(settings, hold_corners=True)
+    return corners, settings
+
+
 def fit(
     points: np.ndarray, corners: np.ndarray, settings: FitSettings, options: CaptureOptions
 ) -> list[Piece]:
@@ -115,12 +129,7 @@ def trace_pieces(
     if not boundaries:
         return [], (dark.shape[1], dark.shape[0])
     settings = settings_for(boundaries, binary.graded, options)
-    corners = [detect(b.points, settings, options) for b in boundaries]
-    if settings.axis_tolerance is not None:
-        pairs = zip(boundaries, corners, strict=True)
-        moves = np.concatenate([corner_moves(b.points, c, settings) for b, c in pairs])
-        if len(moves) and float(np.median(moves)) <= SAMPLED_CORNER_MOVE:
-            settings = replace(settings, hold_corners=True)
+    corners, settings = detect_all(boundaries, settings, options)
     out = []
     for b, c in zip(boundaries, corners, strict=True):
         pieces = structure(fit(b.points, c, settings, options), settings, options)
