@@ -26,12 +26,11 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 
 from core.capture.binarize import binarize
-from core.capture.fit import fit_boundary
 from core.capture.load import load_image
 from core.capture.options import DEFAULT_OPTIONS
 from core.capture.structure import clean_pieces, pieces_to_contour
 from core.capture.svg import contours_to_svg
-from core.capture.trace import boundaries_of, detect_all, settings_for
+from core.capture.trace import boundaries_of, detect_all, fit, settings_for
 
 FONT_DIRS = ["/usr/share/fonts/truetype/dejavu", "/usr/share/fonts/dejavu", "/usr/local/share/fonts"]
 PPEM = 150
@@ -70,12 +69,11 @@ def trace_timed(image: np.ndarray, times: dict[str, list[float]]) -> None:
     boundaries = boundaries_of(binary)
     marks.append(time.process_time())
     settings = settings_for(boundaries, binary.graded, DEFAULT_OPTIONS)
-    corners, settings = detect_all(boundaries, settings, DEFAULT_OPTIONS)
+    corners, settings, meets = detect_all(boundaries, settings, DEFAULT_OPTIONS)
     marks.append(time.process_time())
-    turn = 0.8 * DEFAULT_OPTIONS.corner_angle
     contours = [
-        pieces_to_contour(clean_pieces(fit_boundary(b.points, c, settings, turn)))
-        for b, c in zip(boundaries, corners, strict=True)
+        pieces_to_contour(clean_pieces(fit(b.points, c, settings, DEFAULT_OPTIONS, m)))
+        for b, c, m in zip(boundaries, corners, meets, strict=True)
     ]
     marks.append(time.process_time())
     contours_to_svg(contours, (image.shape[1], image.shape[0]))

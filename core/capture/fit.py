@@ -11,7 +11,7 @@ every piece is within tolerance. A boundary with no corners that a circle fits b
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -54,7 +54,7 @@ class FitSettings:
     # against ``tolerance``
     axis_tolerance: float | None = None
     # pixels sampled at their centres, corners not rounded by the image itself: a refined corner may not put
-    # a pixel centre beside it on the wrong side (core.capture.trace decides, from corner_moves)
+    # a pixel centre beside it on the wrong side (core.capture.trace decides, from the corner meets)
     hold_corners: bool = False
 
 
@@ -80,14 +80,31 @@ def _intersect(c1, d1, c2, d2) -> np.ndarray | None:
     return c1 + t * d1
 
 
-def refine_corner(
+@dataclass(frozen=True, slots=True)
+class CornerMeet:
+    """Where the straight arms either side of a detected corner meet, before any hold to the pixels: what
+    stage 4's hold decision (core.capture.trace) and the fit both need, so it is found once."""
+
+    i: int  # the corner's boundary index
+    room: tuple[float, float]  # the arc length its arms had (to the previous and the next corner)
+    meet: np.ndarray | None  # None: the arms are unreliable or meet too far off, the corner stays at raw[i]
+    behind: np.ndarray | None = None  # a point on the arm before the corner (its centroid) ...
+    ahead: np.ndarray | None = None  # ... and on the arm after it
+    near: np.ndarray | None = None  # indices of the points within one arm of the corner
+
+    def move(self, raw: np.ndarray) -> float:
+        """How far the meeting point lies from the detected one (px)."""
+        return 0.0 if self.meet is None else math.hypot(*(self.meet - raw[self.i]))
+
+
+def corner_meet(
     raw: np.ndarray,
     s: np.ndarray,
     total: float,
     i: int,
     settings: FitSettings,
     room: tuple[float, float] = (np.inf, np.inf),
-) -> np.ndarray:
+) -> CornerMeet:
     """Where the straight arms either side of corner i meet (within reach of the detected point).
 
     ``room`` is the arc length to the previous and the next corner: an arm stops short of its neighbour, so
@@ -121,23 +138,44 @@ def refine_corner(
 
     la, lb = arm(ahead, room[1]), arm(behind, room[0])
     if la is None or lb is None:
-        return p
+        return CornerMeet(i, room, None)
     q = _intersect(la[0], la[1], lb[0], lb[1])
     if q is None or np.hypot(*(q - p)) > max(1.5, 0.6 * settings.scale):
+        return CornerMeet(i, room, None)
+    return CornerMeet(i, room, q, lb[0], la[0], window[(ahead < far) | (behind < far)])
+
+
+def place_corner(raw: np.ndarray, meet: CornerMeet, settings: FitSettings) -> np.ndarray:
+    """The refined corner: where its arms meet, or with ``hold_corners`` no further towards there than
+    keeps the pixel centres beside it on their own sides."""
+    p = raw[meet.i]
+    q = meet.meet
+    if q is None:
         return p
     if not settings.hold_corners:
         return q
     # binary pixels: the corner may not move where its two edges would put a pixel centre beside it on the
     # wrong side (a notch's last paper pixel inside the ink): it stops short, towards the detected point
-    near_i = window[(ahead < far) | (behind < far)]
-    ink, paper = _centres_beside(raw, near_i)
+    ink, paper = _centres_beside(raw, meet.near)
     for lam in (1.0, 0.75, 0.5, 0.25):
         c = p + lam * (q - p)
         local = (np.hypot(*(ink - c).T) < 1.5) | (np.hypot(*(ink - p).T) < 1.5)
         local_p = (np.hypot(*(paper - c).T) < 1.5) | (np.hypot(*(paper - p).T) < 1.5)
-        if _corner_keeps(lb[0], c, la[0], ink[local], paper[local_p]):
+        if _corner_keeps(meet.behind, c, meet.ahead, ink[local], paper[local_p]):
             return c
     return p
+
+
+def refine_corner(
+    raw: np.ndarray,
+    s: np.ndarray,
+    total: float,
+    i: int,
+    settings: FitSettings,
+    room: tuple[float, float] = (np.inf, np.inf),
+) -> np.ndarray:
+    """Corner i moved to where its straight arms meet (corner_meet, then place_corner)."""
+    return place_corner(raw, corner_meet(raw, s, total, i, settings, room), settings)
 
 
 def _centres_beside(raw: np.ndarray, idx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -176,18 +214,13 @@ def _corner_keeps(a: np.ndarray, c: np.ndarray, b: np.ndarray, ink: np.ndarray, 
     return True
 
 
-def corner_moves(points: np.ndarray, corners: np.ndarray, settings: FitSettings) -> np.ndarray:
-    """How far refinement moves each corner from its detected boundary point (px), the pixels not held."""
+def corner_meets(points: np.ndarray, corners: np.ndarray, settings: FitSettings) -> dict[int, CornerMeet]:
+    """Where the arms of each corner (indices ascending) meet, by boundary index."""
     raw = np.asarray(points, float)
-    if len(corners) == 0:
-        return np.zeros(0)
     s, total = cumulative_length(raw)
-    free = replace(settings, hold_corners=False)
-    moved = [
-        refine_corner(raw, s, total, int(i), free, r) - raw[int(i)]
-        for i, r in zip(corners, corner_room(s, total, corners), strict=True)
-    ]
-    return np.hypot(*np.array(moved).T)
+    rooms = corner_room(s, total, corners)
+    pairs = zip(corners, rooms, strict=True)
+    return {int(i): corner_meet(raw, s, total, int(i), settings, r) for i, r in pairs}
 
 
 def corner_room(s: np.ndarray, total: float, corners: np.ndarray) -> list[tuple[float, float]]:
@@ -419,25 +452,31 @@ def corner_turns(pieces: list[Piece]) -> list[float]:
 
 
 def fit_boundary(
-    points: np.ndarray, corners: np.ndarray, settings: FitSettings, min_turn: float = 0.0
+    points: np.ndarray,
+    corners: np.ndarray,
+    settings: FitSettings,
+    min_turn: float = 0.0,
+    meets: dict[int, CornerMeet] | None = None,
 ) -> list[Piece]:
-    """Pieces of one closed boundary, given its corner indices (ascending).
+    """Pieces of one closed boundary, given its corner indices (ascending) and, if stage 4 found them
+    already, where their arms meet (corner_meets; one whose room changed is found again).
 
     A detected corner where the fitted pieces either side turn by less than ``min_turn`` degrees was noise
     (a pixel step read as a corner): it is dropped and the boundary fitted again without it.
     """
-    pieces, starts = _fit_boundary(points, corners, settings)
+    meets = {} if meets is None else meets
+    pieces, starts = _fit_boundary(points, corners, settings, meets)
     if min_turn > 0 and len(corners):
         turns = corner_turns(pieces)
         weak = {starts[k] for k, p in enumerate(pieces) if not p.smooth_start and turns[k] < min_turn}
         if weak:
             keep = np.array([c for c in corners if int(c) not in weak], int)
-            pieces, _ = _fit_boundary(points, keep, settings)
+            pieces, _ = _fit_boundary(points, keep, settings, meets)
     return pieces
 
 
 def _fit_boundary(
-    points: np.ndarray, corners: np.ndarray, settings: FitSettings
+    points: np.ndarray, corners: np.ndarray, settings: FitSettings, meets: dict[int, CornerMeet]
 ) -> tuple[list[Piece], list[int]]:
     """Pieces and the boundary index each piece starts at."""
     raw = np.asarray(points, float)
@@ -458,10 +497,12 @@ def _fit_boundary(
     nodes: list[tuple[int, np.ndarray, np.ndarray | None]] = []
     if len(corners):
         room = corner_room(s_raw, total_raw, corners)
-        cpos = [
-            refine_corner(raw, s_raw, total_raw, int(i), settings, r)
-            for i, r in zip(corners, room, strict=True)
-        ]
+        cpos = []
+        for i, r in zip(corners, room, strict=True):
+            meet = meets.get(int(i))
+            if meet is None or meet.room != r:
+                meet = corner_meet(raw, s_raw, total_raw, int(i), settings, r)
+            cpos.append(place_corner(raw, meet, settings))
         for k, i in enumerate(corners):
             nodes.append((int(i), cpos[k], None))
             j = int(corners[(k + 1) % len(corners)])

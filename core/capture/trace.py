@@ -13,7 +13,7 @@ import numpy as np
 from core.capture.binarize import Binary, binarize
 from core.capture.boundary import Boundary, notch_rate, trace_boundaries
 from core.capture.corners import detect_corners
-from core.capture.fit import FitSettings, Piece, corner_moves, fit_boundary
+from core.capture.fit import CornerMeet, FitSettings, Piece, corner_meets, fit_boundary
 from core.capture.g2 import harmonise
 from core.capture.load import load_image
 from core.capture.options import DEFAULT_OPTIONS, FITTERS, CaptureOptions
@@ -78,24 +78,30 @@ def detect(points: np.ndarray, settings: FitSettings, options: CaptureOptions) -
 
 def detect_all(
     boundaries: list[Boundary], settings: FitSettings, options: CaptureOptions
-) -> tuple[list[np.ndarray], FitSettings]:
-    """Stage 4 on every boundary: the corner indices of each, and the settings the fit then uses (on clean
-    binary pixels corners are held to the pixel centres beside them unless the image rounded its corners)."""
+) -> tuple[list[np.ndarray], FitSettings, list[dict[int, CornerMeet]]]:
+    """Stage 4 on every boundary: the corner indices of each, the settings the fit then uses (on clean
+    binary pixels corners are held to the pixel centres beside them unless the image rounded its corners)
+    and, where that decision needed them, where each corner's arms meet (for the fit to reuse)."""
     corners = [detect(b.points, settings, options) for b in boundaries]
+    meets: list[dict[int, CornerMeet]] = [{} for _ in boundaries]
     if settings.axis_tolerance is not None:
-        pairs = zip(boundaries, corners, strict=True)
-        moves = np.concatenate([corner_moves(b.points, c, settings) for b, c in pairs])
+        meets = [corner_meets(b.points, c, settings) for b, c in zip(boundaries, corners, strict=True)]
+        moves = [m.move(b.points) for b, found in zip(boundaries, meets, strict=True) for m in found.values()]
         if len(moves) and float(np.median(moves)) <= SAMPLED_CORNER_MOVE:
             settings = replace(settings, hold_corners=True)
-    return corners, settings
+    return corners, settings, meets
 
 
 def fit(
-    points: np.ndarray, corners: np.ndarray, settings: FitSettings, options: CaptureOptions
+    points: np.ndarray,
+    corners: np.ndarray,
+    settings: FitSettings,
+    options: CaptureOptions,
+    meets: dict[int, CornerMeet] | None = None,
 ) -> list[Piece]:
-    """Stage 5 with the fitter the options name."""
+    """Stage 5 with the fitter the options name (the default one reuses stage 4's corner meets)."""
     if options.fitter == "default":
-        return fit_boundary(points, corners, settings, options.corner_angle)
+        return fit_boundary(points, corners, settings, options.corner_angle, meets)
     if options.fitter in FITTERS:
         from core.capture.aspline_fit import fit_boundary_aspline
 
@@ -129,10 +135,10 @@ def trace_pieces(
     if not boundaries:
         return [], (dark.shape[1], dark.shape[0])
     settings = settings_for(boundaries, binary.graded, options)
-    corners, settings = detect_all(boundaries, settings, options)
+    corners, settings, meets = detect_all(boundaries, settings, options)
     out = []
-    for b, c in zip(boundaries, corners, strict=True):
-        pieces = structure(fit(b.points, c, settings, options), settings, options)
+    for b, c, m in zip(boundaries, corners, meets, strict=True):
+        pieces = structure(fit(b.points, c, settings, options, m), settings, options)
         if len(pieces) >= 2 or (pieces and pieces[0].kind != "line"):
             out.append(pieces)
     return out, (dark.shape[1], dark.shape[0])
