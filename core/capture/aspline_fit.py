@@ -13,7 +13,7 @@ import numpy as np
 
 from core.aspline.fit import fit_chain
 from core.capture.arclength import cumulative_length
-from core.capture.fit import FitSettings, Piece, refine_corner
+from core.capture.fit import FitSettings, Piece, corner_meet, place_corner
 from core.capture.smooth import smooth_boundary
 from core.model import NodeType
 
@@ -33,7 +33,7 @@ def fit_boundary_aspline(
     chain = smooth_boundary(raw, corners, settings.smooth_passes)
     s, total = cumulative_length(raw)
     for i in corners:
-        chain[int(i)] = refine_corner(raw, s, total, int(i), settings)
+        chain[int(i)] = place_corner(raw, corner_meet(raw, s, total, int(i), settings), settings)
     result = fit_chain(
         chain,
         ASPLINE_BAND * settings.tolerance,

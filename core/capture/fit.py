@@ -166,18 +166,6 @@ def place_corner(raw: np.ndarray, meet: CornerMeet, settings: FitSettings) -> np
     return p
 
 
-def refine_corner(
-    raw: np.ndarray,
-    s: np.ndarray,
-    total: float,
-    i: int,
-    settings: FitSettings,
-    room: tuple[float, float] = (np.inf, np.inf),
-) -> np.ndarray:
-    """Corner i moved to where its straight arms meet (corner_meet, then place_corner)."""
-    return place_corner(raw, corner_meet(raw, s, total, i, settings, room), settings)
-
-
 def _centres_beside(raw: np.ndarray, idx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The ink and the paper pixel centre either side of each boundary point idx (binary crossings: half a
     pixel along the crossing axis; ink lies on the left of travel, as core.capture.boundary orients it)."""
