@@ -119,22 +119,26 @@ def corner_meet(
     ahead = np.mod(d, total)
     behind = np.mod(-d, total)
 
+    near_pts = raw[window]
+
     def arm(dist: np.ndarray, limit: float) -> tuple[np.ndarray, np.ndarray] | None:
         # skip the points the pixel grid cut off at both ends; a short edge keeps more of them
         for skip in (near, 0.5 * near):
-            sel = (dist > skip) & (dist < min(far, limit - skip))
-            if sel.sum() >= 3:
+            beyond = dist > skip
+            sel = beyond & (dist < min(far, limit - skip))
+            count = np.count_nonzero(sel)
+            if count >= 3:
                 break
         # a straight arm reaches on while a line still fits it: a longer run of pixel steps gives its
         # direction far better than the few steps next to the corner
-        reach = far
-        while sel.sum() >= 3 and reach < min(limit - skip, longest):
+        reach, end = far, min(limit - skip, longest)
+        while count >= 3 and reach < end:
             reach *= 1.5
-            longer = (dist > skip) & (dist < min(reach, limit - skip, longest))
-            if tls_residual(raw[window[longer]]) > 0.75 * settings.tolerance:
+            longer = beyond & (dist < min(reach, end))
+            if tls_residual(near_pts[longer]) > 0.75 * settings.tolerance:
                 break
-            sel = longer
-        return tls_line(raw[window[sel]])
+            sel, count = longer, np.count_nonzero(longer)
+        return tls_line(near_pts[sel])
 
     la, lb = arm(ahead, room[1]), arm(behind, room[0])
     if la is None or lb is None:
@@ -157,11 +161,13 @@ def place_corner(raw: np.ndarray, meet: CornerMeet, settings: FitSettings) -> np
     # binary pixels: the corner may not move where its two edges would put a pixel centre beside it on the
     # wrong side (a notch's last paper pixel inside the ink): it stops short, towards the detected point
     ink, paper = _centres_beside(raw, meet.near)
+    centres = np.vstack([ink, paper])
+    want = np.repeat([1.0, -1.0], len(ink))  # ink on the left of travel, paper on the right
+    by_p = np.hypot(*(centres - p).T) < 1.5
     for lam in (1.0, 0.75, 0.5, 0.25):
         c = p + lam * (q - p)
-        local = (np.hypot(*(ink - c).T) < 1.5) | (np.hypot(*(ink - p).T) < 1.5)
-        local_p = (np.hypot(*(paper - c).T) < 1.5) | (np.hypot(*(paper - p).T) < 1.5)
-        if _corner_keeps(meet.behind, c, meet.ahead, ink[local], paper[local_p]):
+        local = by_p | (np.hypot(*(centres - c).T) < 1.5)
+        if _corner_keeps(meet.behind, c, meet.ahead, centres[local], want[local]):
             return c
     return p
 
@@ -178,28 +184,25 @@ def _centres_beside(raw: np.ndarray, idx: np.ndarray) -> tuple[np.ndarray, np.nd
     return pts + side * half, pts - side * half
 
 
-def _corner_keeps(a: np.ndarray, c: np.ndarray, b: np.ndarray, ink: np.ndarray, paper: np.ndarray) -> bool:
-    """Does the path a -> c -> b keep the ink centres on its left and the paper centres on its right (each
-    judged by the nearer of its two edges)?"""
-    for pts, want in ((ink, 1.0), (paper, -1.0)):
-        if len(pts) == 0:
-            continue
-        best = np.full(len(pts), np.inf)
-        side = np.zeros(len(pts))
-        for u, v in ((a, c), (c, b)):
-            e = v - u
-            ll = max(float(e @ e), 1e-12)
-            w = pts - u
-            t = np.clip((w @ e) / ll, 0.0, 1.0)
-            dist = np.hypot(*(w - t[:, None] * e).T)
-            # left of travel on screen (y down) is where e x w < 0
-            s = -np.sign(e[0] * w[:, 1] - e[1] * w[:, 0])
-            closer = dist < best
-            best = np.where(closer, dist, best)
-            side = np.where(closer, s, side)
-        if np.any(side * want < 0):
-            return False
-    return True
+def _corner_keeps(a: np.ndarray, c: np.ndarray, b: np.ndarray, pts: np.ndarray, want: np.ndarray) -> bool:
+    """Does the path a -> c -> b keep each pixel centre on its side (``want`` +1: left of travel, the ink;
+    -1: right, the paper), each judged by the nearer of the path's two edges?"""
+    if len(pts) == 0:
+        return True
+    best = side = None
+    for u, v in ((a, c), (c, b)):
+        e = v - u
+        ll = max(float(e @ e), 1e-12)
+        w = pts - u
+        t = np.clip((w @ e) / ll, 0.0, 1.0)
+        dist = np.hypot(*(w - t[:, None] * e).T)
+        # left of travel on screen (y down) is where e x w < 0
+        s = -np.sign(e[0] * w[:, 1] - e[1] * w[:, 0])
+        if best is None:
+            best, side = dist, s
+        else:
+            side = np.where(dist < best, s, side)
+    return not np.any(side * want < 0)
 
 
 def corner_meets(points: np.ndarray, corners: np.ndarray, settings: FitSettings) -> dict[int, CornerMeet]:
