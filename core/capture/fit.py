@@ -67,8 +67,16 @@ def crossing_axes(pts: np.ndarray) -> np.ndarray:
     """Unit axis of the pixel-centre pair each boundary point lies between (core.capture.boundary: a crossing
     between horizontal neighbours sits on a row of centres, y = k + 1/2; one between vertical neighbours on
     a column, x = k + 1/2)."""
-    horizontal = np.abs(np.mod(pts[:, 1], 1.0) - 0.5) < 1e-6
-    return np.column_stack([horizontal, ~horizontal]).astype(float)
+    horizontal = _on_rows(pts)
+    axes = np.empty((len(pts), 2))
+    axes[:, 0] = horizontal
+    axes[:, 1] = ~horizontal
+    return axes
+
+
+def _on_rows(pts: np.ndarray) -> np.ndarray:
+    """Which boundary points lie between horizontal neighbours (on a row of centres, y = k + 1/2)."""
+    return np.abs(np.mod(pts[:, 1], 1.0) - 0.5) < 1e-6
 
 
 def _intersect(c1, d1, c2, d2) -> np.ndarray | None:
@@ -312,7 +320,7 @@ def _line_fits(pts: np.ndarray, p0: np.ndarray, p3: np.ndarray, tol: float, alon
     w = pts - p0
     off = np.abs(w[:, 0] * d[1] - w[:, 1] * d[0])
     if along_axes:
-        off = off / np.maximum(np.abs(crossing_axes(pts) @ np.array([-d[1], d[0]])), AXIS_FLOOR)
+        off = off / _axis_divisor(pts, d)
     return float(off.max()) <= tol
 
 
@@ -390,7 +398,8 @@ def _axis_divisor(pts: np.ndarray, chord: np.ndarray) -> np.ndarray:
     d = _unit(chord)
     if d is None:
         return np.ones(len(pts))
-    return np.maximum(np.abs(crossing_axes(pts) @ np.array([-d[1], d[0]])), AXIS_FLOOR)
+    # the chord normal (-d[1], d[0]) along each point's axis: (1, 0) on a row of centres, else (0, 1)
+    return np.maximum(np.where(_on_rows(pts), abs(d[1]), abs(d[0])), AXIS_FLOOR)
 
 
 def span_tolerance(settings: FitSettings) -> float:

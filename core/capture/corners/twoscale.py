@@ -14,6 +14,9 @@ neighbourhood: where they fit far better than one smooth arc or two lines, both 
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from functools import partial
+
 import numpy as np
 
 from core.capture.arclength import cumulative_length, indices_near, points_at
@@ -68,21 +71,28 @@ def arc_fits(points: np.ndarray, s: np.ndarray, total: float, i: int, reach: flo
     return smooth, float(corner)
 
 
-def _run_lines(pts: np.ndarray, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Total least-squares lines of the runs pts[a:b] (b exclusive; a and b index arrays) from prefix sums:
-    the squared residual sums ``sse`` and the directions ``ang`` (radians, oriented from pts[a] towards
-    pts[b - 1])."""
+def _run_scatter(pts: np.ndarray, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The scatter (vxx, vyy, vxy) about its centroid of each run pts[a:b] (b exclusive; a and b index
+    arrays), from prefix sums."""
     m = len(pts)
     c = pts - pts.mean(axis=0)
     x, y = c[:, 0], c[:, 1]
     sums = np.vstack([np.zeros(6), np.cumsum(np.column_stack([np.ones(m), x, y, x * x, y * y, x * y]), 0)])
     n, sx, sy, sxx, syy, sxy = (sums[b] - sums[a]).T
-    vxx, vyy, vxy = sxx - sx * sx / n, syy - sy * sy / n, sxy - sx * sy / n
-    sse = np.maximum(0.5 * (vxx + vyy) - np.hypot(0.5 * (vxx - vyy), vxy), 0.0)
+    return sxx - sx * sx / n, syy - sy * sy / n, sxy - sx * sy / n
+
+
+def _run_sse(vxx: np.ndarray, vyy: np.ndarray, vxy: np.ndarray) -> np.ndarray:
+    """Squared residual sums of the runs' total least-squares lines, from their scatter."""
+    return np.maximum(0.5 * (vxx + vyy) - np.hypot(0.5 * (vxx - vyy), vxy), 0.0)
+
+
+def _run_angles(pts, a, b, vxx, vyy, vxy) -> np.ndarray:
+    """Directions (radians) of the runs' total least-squares lines, oriented from pts[a] towards
+    pts[b - 1]."""
     theta = 0.5 * np.arctan2(2 * vxy, vxx - vyy)
     chord = pts[b - 1] - pts[a]
-    ang = np.where(chord[:, 0] * np.cos(theta) + chord[:, 1] * np.sin(theta) < 0, theta + np.pi, theta)
-    return sse, ang
+    return np.where(chord[:, 0] * np.cos(theta) + chord[:, 1] * np.sin(theta) < 0, theta + np.pi, theta)
 
 
 def _middle_runs(at: np.ndarray, cut: np.ndarray, shortest: float, longest: float):
@@ -102,14 +112,22 @@ def _signed_turn(a1: np.ndarray, a2: np.ndarray) -> np.ndarray:
 
 
 def corner_pair(
-    points: np.ndarray, s: np.ndarray, total: float, i: int, reach: float, angle: float
+    points: np.ndarray,
+    s: np.ndarray,
+    total: float,
+    i: int,
+    reach: float,
+    angle: float,
+    bar: Callable[[float], float] | None = None,
 ) -> tuple[int, int, float, float] | None:
     """Two corners less than reach / 2 apart near point i (a serif's foot, a bar's end, a notch), which one
     arm length cannot tell apart: the best three straight runs through the points within reach of i whose
     joins both turn by more than ``angle`` degrees around a middle run at least a pixel long.
 
     Returns the boundary indices of the two joins, the rms distance to those three lines and the rms to the
-    best two lines meeting anywhere in reach (None when no such three runs exist).
+    best two lines meeting anywhere in reach (None when no such three runs exist). ``bar``, if given, maps
+    that two-line rms to the largest three-line rms the caller takes: None, too, when no three runs at all
+    come within it (the turns of the joins are then not measured).
     """
     window = indices_near(s, total, i, reach)
     d = s[window] - s[i]
@@ -127,22 +145,37 @@ def corner_pair(
     maybe = (k - j >= 2) & (middle >= 1.0) & (middle <= 0.5 * reach)
     j, k, middle = j[maybe], k[maybe], middle[maybe]
     c = len(cut)
-    sse, ang = _run_lines(pts, np.concatenate([np.zeros(c, int), cut, j]), np.concatenate([cut, [m] * c, k]))
+    a, b = np.concatenate([np.zeros(c, int), cut, j]), np.concatenate([cut, [m] * c, k])
+    scatter = _run_scatter(pts, a, b)
+    sse = _run_sse(*scatter)
     head, tail = sse[:c], sse[c : 2 * c]  # runs pts[:cut] and pts[cut:]
     best2 = float((head + tail).min())
+    three = head[j - 2] + sse[2 * c :] + tail[k - 2]
+    if len(three) == 0:
+        return None
+    if bar is not None and float(np.sqrt(three.min() / m)) > bar(float(np.sqrt(best2 / m))):
+        return None
+    ang = _run_angles(pts, a, b, *scatter)
     first, last = ang[j - 2], ang[c + k - 2]  # the runs pts[:j] and pts[k:]
     t1, t2 = _signed_turn(first, ang[2 * c :]), _signed_turn(ang[2 * c :], last)
     # a step (joins turning opposite ways) shorter than 1.5 px is a staircase's own jog, not a feature
     shortest = np.where(t1 * t2 > 0, 1.0, 1.5)
     ok = (middle >= shortest) & (np.abs(t1) > angle) & (np.abs(t2) > angle)
-    three = np.where(ok, head[j - 2] + sse[2 * c :] + tail[k - 2], np.inf)
-    if len(three) == 0:
-        return None
+    three = np.where(ok, three, np.inf)
     best = int(np.argmin(three))
     if not np.isfinite(three[best]):
         return None
     jj, kk = int(j[best]), int(k[best])
     return int(idx[jj]), int(idx[kk]), float(np.sqrt(three[best] / m)), float(np.sqrt(best2 / m))
+
+
+def _pair_bar(smooth: float, corner: float, explained: bool, two: float) -> float:
+    """The largest rms to three straight runs that makes a corner pair of a candidate whose points are
+    ``smooth`` from one arc, ``corner`` from two arms meeting at it and ``two`` from the best two lines:
+    three runs must fit far better than one arc or two lines; splitting a corner that two arms already
+    explain needs more (a jagged corner's noise buys a third line cheaply)."""
+    bar = 0.7 * min(smooth, two)
+    return bar if explained else min(bar, 0.4 * corner)
 
 
 def twoscale(
@@ -172,13 +205,9 @@ def twoscale(
             reach = 2.0 * scale
             smooth, corner = arc_fits(pts, s, total, int(i), reach)
             explained = np.isfinite(smooth) and smooth <= max(0.35 * tolerance, 1.25 * corner)
-            pair = corner_pair(pts, s, total, int(i), reach, max(angle, PAIR_ANGLE))
-            # three straight runs must fit far better than one arc or two lines; splitting a corner that
-            # two arms already explain needs more (a jagged corner's noise buys a third line cheaply)
-            bar = 0.7 * min(smooth, pair[3]) if pair is not None else -1.0
-            if not explained:
-                bar = min(bar, 0.4 * corner)
-            if pair is not None and pair[2] <= bar:
+            bar = partial(_pair_bar, smooth, corner, explained)
+            pair = corner_pair(pts, s, total, int(i), reach, max(angle, PAIR_ANGLE), bar)
+            if pair is not None and pair[2] <= bar(pair[3]):
                 found = list(pair[:2])
             elif explained:
                 continue
