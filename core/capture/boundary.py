@@ -147,27 +147,26 @@ def _crossing_positions(f: np.ndarray, ids: np.ndarray, w: int, n_h: int, area: 
     return np.column_stack([x, y]).astype(float)
 
 
-def notch_rate(boundaries: list[Boundary], reach: float = 2.0) -> float:
-    """One-pixel notches and bumps per 100 px of boundary: places where the steps along x (or along y)
-    reverse direction twice within ``reach`` px.
+def notches(points: np.ndarray, reach: float = 2.0) -> np.ndarray:
+    """Indices of one closed boundary's one-pixel notches and bumps: places where the steps along x (or
+    along y) reverse direction twice within ``reach`` px.
 
     Pixel-centre sampling of a smooth outline whose features are wider than a couple of pixels makes
-    boundaries that are monotone in x and y between extrema, so a clean binary render has none; a binary
-    image resampled after it was made binary (rotated, scaled) or a noisy one has many. Their edges are
-    quantised twice, so the boundary strays up to about 0.8 px from the edge instead of 0.5.
+    boundaries that are monotone in x and y between extrema, so a clean binary render has none away from
+    its corners; a binary image resampled after it was made binary (rotated, scaled) or a noisy one has
+    many. Their edges are quantised twice, so the boundary strays up to about 0.8 px from the edge instead
+    of 0.5.
     """
-    count, length = 0, 0.0
-    for b in boundaries:
-        steps = np.diff(np.vstack([b.points, b.points[:1]]), axis=0)
-        lengths = np.hypot(steps[:, 0], steps[:, 1])
-        total = float(lengths.sum())
-        at = np.concatenate([[0.0], np.cumsum(lengths)[:-1]])
-        length += total
-        for axis in (0, 1):
-            moving = np.flatnonzero(steps[:, axis] != 0)
-            sign = np.sign(steps[moving, axis])
-            flips = at[moving[sign != np.roll(sign, 1)]]
-            if len(flips) >= 2:
-                gaps = np.mod(np.diff(np.concatenate([flips, flips[:1] + total])), total)
-                count += int(np.count_nonzero(gaps < reach))
-    return 100.0 * count / length if length > 0 else 0.0
+    steps = np.diff(np.vstack([points, points[:1]]), axis=0)
+    lengths = np.hypot(steps[:, 0], steps[:, 1])
+    total = float(lengths.sum())
+    at = np.concatenate([[0.0], np.cumsum(lengths)[:-1]])
+    found = []
+    for axis in (0, 1):
+        moving = np.flatnonzero(steps[:, axis] != 0)
+        sign = np.sign(steps[moving, axis])
+        flips = moving[sign != np.roll(sign, 1)]
+        if len(flips) >= 2:
+            gaps = np.mod(np.diff(np.concatenate([at[flips], at[flips[:1]] + total])), total)
+            found.append(flips[gaps < reach])
+    return np.concatenate(found) if found else np.zeros(0, int)

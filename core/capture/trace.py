@@ -11,7 +11,7 @@ from dataclasses import replace
 import numpy as np
 
 from core.capture.binarize import Binary, binarize
-from core.capture.boundary import Boundary, notch_rate, trace_boundaries
+from core.capture.boundary import Boundary, notches, trace_boundaries
 from core.capture.corners import detect_corners
 from core.capture.fit import FitSettings, Piece, corner_moves, fit_boundary
 from core.capture.g2 import harmonise
@@ -24,9 +24,14 @@ from core.model import Contour, Glyph
 BINARY_TOLERANCE = 0.6  # px: a binary edge is known to +-0.5 px (and a fit is judged on raw points)
 # px along each crossing's axis: the half-pixel interval it stands for, and 0.2 px of slack for the cubics
 BINARY_AXIS_TOLERANCE = 0.7
-# A binary image with more than ROUGH_NOTCHES notches per 100 px of boundary (boundary.notch_rate) was
+# A binary image with more than ROUGH_NOTCHES notches per 100 px of boundary (boundary.notches) was
 # resampled or is noisy: its edge is quantised twice and known to about +-0.8 px (bench/trace-degrade.md).
+# A clean render has notches only at features narrower than two pixels, where two edges meet at a corner
+# (the wedge where a small r's arch leaves its stem, a serif's tip), so notches within CORNER_NOTCH px of a
+# corner found on the clean assumption are not counted: on a small glyph's short boundary one such notch
+# alone would exceed the rate and the loose tolerance would round its corners.
 ROUGH_NOTCHES = 0.2
+CORNER_NOTCH = 2.0
 ROUGH_TOLERANCE = 0.8
 # px: sampling at pixel centres cuts a sharp corner by about half a pixel, so refinement moves corners that
 # far; when it moves them further (median over the image), the image itself rounded them (blur, ink spread)
@@ -36,14 +41,35 @@ GRADED_TOLERANCE = 0.12  # px: gray levels carry the edge to about a tenth of a 
 G2_MAX_CHANGE = 2.0  # tolerances: how far a G2 node slide may move the pieces either side from their fit
 
 
+def _length(b: Boundary) -> float:
+    return float(np.hypot(*np.diff(np.vstack([b.points, b.points[:1]]), axis=0).T).sum())
+
+
 def feature_scale(boundaries: list[Boundary]) -> float:
     """Arm length for corner detection: a third of the mean stroke width (2 area / perimeter), >= 2.4 px."""
     area = sum(abs(b.area) for b in boundaries if not b.hole) - sum(abs(b.area) for b in boundaries if b.hole)
-    length = sum(
-        float(np.hypot(*np.diff(np.vstack([b.points, b.points[:1]]), axis=0).T).sum()) for b in boundaries
-    )
+    length = sum(_length(b) for b in boundaries)
     stroke = 2.0 * area / length if length > 0 else 0.0
     return float(np.clip(stroke / 3.0, 2.4, 16.0))
+
+
+def rough(boundaries: list[Boundary], options: CaptureOptions = DEFAULT_OPTIONS) -> bool:
+    """Whether a binary image's edge was quantised twice (ROUGH_NOTCHES, CORNER_NOTCH)."""
+    length = sum(_length(b) for b in boundaries)
+    clean = None
+    count = 0
+    for b in boundaries:
+        at = b.points[notches(b.points)]
+        if not len(at):
+            continue
+        if clean is None:
+            clean = _settings(boundaries, BINARY_TOLERANCE, BINARY_AXIS_TOLERANCE, False, options)
+        corners = b.points[detect(b.points, clean, options)]
+        if len(corners):
+            gaps = np.hypot(*(at[:, None, :] - corners[None, :, :]).transpose(2, 0, 1)).min(axis=1)
+            at = at[gaps > CORNER_NOTCH]
+        count += len(at)
+    return 100.0 * count > ROUGH_NOTCHES * length
 
 
 def settings_for(boundaries: list[Boundary], graded: bool, options: CaptureOptions) -> FitSettings:
@@ -52,10 +78,16 @@ def settings_for(boundaries: list[Boundary], graded: bool, options: CaptureOptio
         tol = options.tolerance
     elif graded:
         tol = GRADED_TOLERANCE
-    elif notch_rate(boundaries) > ROUGH_NOTCHES:
+    elif rough(boundaries, options):
         tol = ROUGH_TOLERANCE
     else:
         tol, axis_tol = BINARY_TOLERANCE, BINARY_AXIS_TOLERANCE
+    return _settings(boundaries, tol, axis_tol, graded, options)
+
+
+def _settings(
+    boundaries: list[Boundary], tol: float, axis_tol: float | None, graded: bool, options: CaptureOptions
+) -> FitSettings:
     return FitSettings(
         tolerance=tol,
         scale=feature_scale(boundaries),
