@@ -51,14 +51,20 @@ def corner_strength(points: np.ndarray, scale: float) -> np.ndarray:
 PAIR_ANGLE = 50.0  # degrees each join of a corner pair turns at least: a binary staircase's own steps turn 45
 
 
-def arc_fits(points: np.ndarray, s: np.ndarray, total: float, i: int, reach: float) -> tuple[float, float]:
-    """RMS distances of the points within reach of i to one smooth arc (x and y quadratic in arc length) and
-    to two straight arms meeting at i (inf when either side has under three points)."""
+def within(s: np.ndarray, total: float, i: int, reach: float) -> tuple[np.ndarray, np.ndarray]:
+    """Indices (ascending) of the points of a closed loop within arc length reach of point i, and their
+    signed arc length from it."""
     near = indices_near(s, total, i, reach)  # a window round i, not the whole loop
     d = s[near] - s[i]
     d = (d + 0.5 * total) % total - 0.5 * total
     keep = np.abs(d) <= reach
-    near, d = near[keep], d[keep]
+    return near[keep], d[keep]
+
+
+def arc_fits(points: np.ndarray, near: np.ndarray, d: np.ndarray, reach: float) -> tuple[float, float]:
+    """RMS distances of the points ``near`` a candidate (within reach, at signed arc lengths d from it) to
+    one smooth arc (x and y quadratic in arc length) and to two straight arms meeting at the candidate (inf
+    when either side has under three points)."""
     before, after = near[d <= 0], near[d >= 0]
     if len(before) < 3 or len(after) < 3:
         return np.inf, np.inf
@@ -113,30 +119,26 @@ def _signed_turn(a1: np.ndarray, a2: np.ndarray) -> np.ndarray:
 
 def corner_pair(
     points: np.ndarray,
-    s: np.ndarray,
-    total: float,
-    i: int,
+    near: np.ndarray,
+    d: np.ndarray,
     reach: float,
     angle: float,
     bar: Callable[[float], float] | None = None,
 ) -> tuple[int, int, float, float] | None:
-    """Two corners less than reach / 2 apart near point i (a serif's foot, a bar's end, a notch), which one
-    arm length cannot tell apart: the best three straight runs through the points within reach of i whose
-    joins both turn by more than ``angle`` degrees around a middle run at least a pixel long.
+    """Two corners less than reach / 2 apart near a candidate (a serif's foot, a bar's end, a notch), which
+    one arm length cannot tell apart: the best three straight runs through the points ``near`` it (within
+    reach, at signed arc lengths d from it) whose joins both turn by more than ``angle`` degrees around a
+    middle run at least a pixel long.
 
     Returns the boundary indices of the two joins, the rms distance to those three lines and the rms to the
     best two lines meeting anywhere in reach (None when no such three runs exist). ``bar``, if given, maps
     that two-line rms to the largest three-line rms the caller takes: None, too, when no three runs at all
     come within it (the turns of the joins are then not measured).
     """
-    window = indices_near(s, total, i, reach)
-    d = s[window] - s[i]
-    d = (d + 0.5 * total) % total - 0.5 * total
-    keep = np.flatnonzero(np.abs(d) <= reach)
-    if len(keep) < 6:
+    if len(near) < 6:
         return None
-    order = keep[np.argsort(d[keep])]
-    idx = window[order]
+    order = np.argsort(d)
+    idx = near[order]
     pts, at = points[idx], d[order]
     m = len(pts)
     cut = np.arange(2, m - 1)  # a run has at least two points
@@ -203,10 +205,11 @@ def twoscale(
         found = [int(i)]
         if tolerance > 0:
             reach = 2.0 * scale
-            smooth, corner = arc_fits(pts, s, total, int(i), reach)
+            near, d = within(s, total, int(i), reach)
+            smooth, corner = arc_fits(pts, near, d, reach)
             explained = np.isfinite(smooth) and smooth <= max(0.35 * tolerance, 1.25 * corner)
             bar = partial(_pair_bar, smooth, corner, explained)
-            pair = corner_pair(pts, s, total, int(i), reach, max(angle, PAIR_ANGLE), bar)
+            pair = corner_pair(pts, near, d, reach, max(angle, PAIR_ANGLE), bar)
             if pair is not None and pair[2] <= bar(pair[3]):
                 found = list(pair[:2])
             elif explained:
