@@ -186,9 +186,12 @@ def _centres_beside(raw: np.ndarray, idx: np.ndarray) -> tuple[np.ndarray, np.nd
     n = len(raw)
     pts = raw[idx]
     travel = raw[(idx + 1) % n] - raw[(idx - 1) % n]
-    left = np.column_stack([travel[:, 1], -travel[:, 0]])  # left of travel on screen (y down)
-    half = 0.5 * crossing_axes(pts)
-    side = np.sign((half * left).sum(axis=1))[:, None]
+    rows = _on_rows(pts)
+    half = np.empty((len(pts), 2))
+    half[:, 0] = 0.5 * rows
+    half[:, 1] = 0.5 * ~rows
+    # the axis component of the left of travel on screen (y down), (travel_y, -travel_x)
+    side = np.sign(np.where(rows, travel[:, 1], -travel[:, 0]))[:, None]
     return pts + side * half, pts - side * half
 
 
@@ -202,7 +205,7 @@ def _corner_keeps(a: np.ndarray, c: np.ndarray, b: np.ndarray, pts: np.ndarray, 
         e = v - u
         ll = max(float(e @ e), 1e-12)
         w = pts - u
-        t = np.clip((w @ e) / ll, 0.0, 1.0)
+        t = np.minimum(np.maximum((w @ e) / ll, 0.0), 1.0)
         dist = np.hypot(*(w - t[:, None] * e).T)
         # left of travel on screen (y down) is where e x w < 0
         s = -np.sign(e[0] * w[:, 1] - e[1] * w[:, 0])
