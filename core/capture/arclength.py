@@ -33,7 +33,7 @@ def indices_near(s: np.ndarray, total: float, i: int, reach: float) -> np.ndarra
     lo_s, hi_s = s[i] - reach - 1.0, s[i] + reach + 1.0
     if hi_s - lo_s >= total:
         return np.arange(len(s))
-    lo, hi = np.searchsorted(s, (lo_s, hi_s))
-    head = np.searchsorted(s, hi_s - total, side="right") if hi_s > total else 0  # wrapped past the end
-    tail = np.searchsorted(s, lo_s + total) if lo_s < 0 else len(s)  # wrapped before the start
+    lo, hi = s.searchsorted((lo_s, hi_s)).tolist()
+    head = int(s.searchsorted(hi_s - total, side="right")) if hi_s > total else 0  # wrapped past the end
+    tail = int(s.searchsorted(lo_s + total)) if lo_s < 0 else len(s)  # wrapped before the start
     return np.concatenate([np.arange(head), np.arange(lo, hi), np.arange(tail, len(s))])

@@ -15,18 +15,19 @@ import numpy as np
 
 def _scatter(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, float, float]:
     """Centroid, the offsets x and y from it, and the entries (xx, xy, yy) of the scatter matrix about it."""
-    c = pts.sum(axis=0) / len(pts)  # the mean (np.mean's own arithmetic, without its overhead)
-    dx, dy = pts[:, 0] - c[0], pts[:, 1] - c[1]
+    c = np.add.reduce(pts, axis=0) / len(pts)  # the mean (np.mean's own arithmetic, without its overhead)
+    cx, cy = c.tolist()
+    dx, dy = pts[:, 0] - cx, pts[:, 1] - cy
     return c, dx, dy, float(dx @ dx), float(dx @ dy), float(dy @ dy)
 
 
-def _direction(a: float, b: float, d: float) -> np.ndarray:
+def _direction(a: float, b: float, d: float) -> tuple[float, float]:
     """Unit eigenvector of the larger eigenvalue of the symmetric [[a b] [b d]]."""
     big = 0.5 * (a + d) + math.hypot(0.5 * (a - d), b)
     # from whichever row of (S - big I) is the better conditioned
     v = (big - d, b) if a >= d else (b, big - a)
     n = math.hypot(*v)
-    return np.array([v[0] / n, v[1] / n]) if n > 0 else np.array([1.0, 0.0])
+    return (v[0] / n, v[1] / n) if n > 0 else (1.0, 0.0)
 
 
 def tls_line(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
@@ -34,7 +35,7 @@ def tls_line(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
     if len(pts) < 2:
         return None
     c, _, _, a, b, d = _scatter(pts)
-    return c, _direction(a, b, d)
+    return c, np.array(_direction(a, b, d))
 
 
 def tls_residual(pts: np.ndarray) -> float:
@@ -42,8 +43,8 @@ def tls_residual(pts: np.ndarray) -> float:
     if len(pts) < 2:
         return 0.0
     _, dx, dy, a, b, d = _scatter(pts)
-    u = _direction(a, b, d)
-    return float(np.abs(dx * u[1] - dy * u[0]).max())
+    ux, uy = _direction(a, b, d)
+    return float(np.maximum.reduce(np.abs(dx * uy - dy * ux)))
 
 
 def line_rms(pts: np.ndarray) -> float:
