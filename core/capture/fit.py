@@ -26,6 +26,11 @@ from core.capture.smooth import smooth_boundary
 SQRT_HALF = 0.5**0.5
 ARM_REACH = 6.0  # a straight corner arm reaches on up to this many times the detector's own arm
 VERTEX_MIN = 0.5  # px: a few points off their curve by more than this show a vertex, whatever the input
+# px: how far the arms' meet may lie from a concave corner's detected point. Where two edges meet in a wedge
+# of paper narrower than a pixel (the inner V of a serif M, where a b's bowl leaves its stem), no pixel
+# centre falls near its tip, so the pixels fill it in and the detected corner sits at the wedge's mouth, a
+# few pixels short of the tip its arms point to. A convex corner loses at most about half a pixel to the grid.
+WEDGE_MOVE = 3.0
 CUT_TIP = 1.5  # px: no vertex this close to a corner, where the pixel grid cut the corner's tip off
 
 
@@ -140,7 +145,10 @@ def corner_meet(
     if la is None or lb is None:
         return CornerMeet(i, room, None)
     q = _intersect(la[0], la[1], lb[0], lb[1])
-    if q is None or np.hypot(*(q - p)) > max(1.5, 0.6 * settings.scale):
+    u, v = p - lb[0], la[0] - p
+    concave = u[0] * v[1] - u[1] * v[0] > 0  # a right turn on screen (y down): away from the ink on the left
+    limit = max(1.5, 0.6 * settings.scale, WEDGE_MOVE if concave else 0.0)
+    if q is None or np.hypot(*(q - p)) > limit:
         return CornerMeet(i, room, None)
     return CornerMeet(i, room, q, lb[0], la[0], window[(ahead < far) | (behind < far)])
 

@@ -117,3 +117,15 @@ def test_corners_an_image_rounded_are_restored_from_their_straight_edges():
         corners = np.array([n.pos for n in contour.nodes if n.type == "corner"])
         assert len(corners) == 4
         assert max(float(np.hypot(*(corners - p).T).min()) for p in box) < 0.8
+
+
+def test_the_tip_of_a_paper_wedge_narrower_than_a_pixel_is_reached():
+    """A stem and a diagonal meeting at 16 deg (the inner V of a serif M at 48 ppem): near its tip the wedge
+    is narrower than a pixel and holds no pixel centre, so the pixels fill it in; the corner follows its
+    arms to the tip instead of stopping at the mouth the pixels show (2.8 px short)."""
+    ys, xs = np.mgrid[0:50, 0:50] + 0.5
+    tip = np.array([20.8, 22.3])
+    inside = (ys < tip[1]) & (xs > tip[0]) & (xs - tip[0] < (tip[1] - ys) * np.tan(np.radians(16.0)))
+    ink = (xs >= 8) & (xs <= 40) & (ys >= 10) & (ys <= 40) & ~inside
+    contours, _ = trace_contours(np.where(ink, 0, 255).astype(np.uint8))
+    assert _distance_to_trace(tip, contours) < 0.5
