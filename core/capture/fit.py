@@ -147,20 +147,27 @@ def corner_meet(
     q = _intersect(la[0], la[1], lb[0], lb[1])
     u, v = p - lb[0], la[0] - p
     concave = u[0] * v[1] - u[1] * v[0] > 0  # a right turn on screen (y down): away from the ink on the left
-    limit = max(1.5, 0.6 * settings.scale, WEDGE_MOVE if concave else 0.0)
+    limit = max(grid_cut(settings), WEDGE_MOVE if concave else 0.0)
     if q is None or np.hypot(*(q - p)) > limit:
         return CornerMeet(i, room, None)
     return CornerMeet(i, room, q, lb[0], la[0], window[(ahead < far) | (behind < far)])
 
 
+def grid_cut(settings: FitSettings) -> float:
+    """How far (px) the arms' meet may lie from a convex corner's detected point: the pixel grid cuts a
+    corner by about half a pixel, an arm's direction errs a little more."""
+    return max(1.5, 0.6 * settings.scale)
+
+
 def place_corner(raw: np.ndarray, meet: CornerMeet, settings: FitSettings) -> np.ndarray:
-    """The refined corner: where its arms meet, or with ``hold_corners`` no further towards there than
-    keeps the pixel centres beside it on their own sides."""
+    """The refined corner: where its arms meet, or with ``hold_corners`` (and always when they meet further
+    off than ``grid_cut``, a concave corner's reach into a wedge) no further towards there than keeps the
+    pixel centres beside it on their own sides."""
     p = raw[meet.i]
     q = meet.meet
     if q is None:
         return p
-    if not settings.hold_corners:
+    if not settings.hold_corners and math.hypot(*(q - p)) <= grid_cut(settings):
         return q
     # binary pixels: the corner may not move where its two edges would put a pixel centre beside it on the
     # wrong side (a notch's last paper pixel inside the ink): it stops short, towards the detected point

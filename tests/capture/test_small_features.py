@@ -1,10 +1,16 @@
 """Small features at small sizes: serifs, the notch where a bowl meets a stem, round counters."""
 
+from dataclasses import replace
+
 import cv2
 import numpy as np
 
+from core.capture.binarize import binarize
 from core.capture.boundary import polygon_area
-from core.capture.trace import trace_contours
+from core.capture.fit import corner_meets, place_corner
+from core.capture.load import load_image
+from core.capture.options import CaptureOptions
+from core.capture.trace import boundaries_of, detect, settings_for, trace_contours
 from core.splines import build_contour
 
 
@@ -129,3 +135,19 @@ def test_the_tip_of_a_paper_wedge_narrower_than_a_pixel_is_reached():
     ink = (xs >= 8) & (xs <= 40) & (ys >= 10) & (ys <= 40) & ~inside
     contours, _ = trace_contours(np.where(ink, 0, 255).astype(np.uint8))
     assert _distance_to_trace(tip, contours) < 0.5
+
+
+def test_a_corner_moved_further_than_the_grid_cuts_keeps_the_pixel_centres_on_their_sides():
+    """Even where the image's corners are not held to the pixels (it rounded them itself), a meet of the
+    arms further off than the grid can cut a corner (a concave corner's reach into a wedge) stops short of
+    putting a pixel centre on the wrong side: here meets pushed 2.8 px out from a square's corners."""
+    img = np.full((40, 40), 255, np.uint8)
+    img[10:30, 10:30] = 0
+    (b,) = boundaries_of(binarize(load_image(img)))
+    settings = replace(settings_for([b], False, CaptureOptions()), hold_corners=False)
+    meets = corner_meets(b.points, detect(b.points, settings, CaptureOptions()), settings)
+    assert len(meets) == 4
+    for m in meets.values():
+        far = replace(m, meet=m.meet + 2.0 * np.sign(m.meet - 20.0))
+        placed = place_corner(b.points, far, settings)
+        assert np.hypot(*(placed - np.round(m.meet))) < 0.8
