@@ -31,6 +31,12 @@ VERTEX_MIN = 0.5  # px: a few points off their curve by more than this show a ve
 # centre falls near its tip, so the pixels fill it in and the detected corner sits at the wedge's mouth, a
 # few pixels short of the tip its arms point to. A convex corner loses at most about half a pixel to the grid.
 WEDGE_MOVE = 3.0
+# a concave corner's arm bends where its points leave their line by more than this times the tolerance; a
+# curved arm is extrapolated (a parabola) only through at least CROTCH_POINTS crossings and with a radius of
+# at least CROTCH_RADIUS px: fewer, or a tighter bend, is one pixel step
+CURVED_ARM = 0.6
+CROTCH_POINTS = 6
+CROTCH_RADIUS = 3.3
 CUT_TIP = 1.5  # px: no vertex this close to a corner, where the pixel grid cut the corner's tip off
 
 
@@ -151,18 +157,94 @@ def corner_meet(
             if tls_residual(near_pts[longer]) > 0.75 * settings.tolerance:
                 break
             sel, count = longer, np.count_nonzero(longer)
-        return tls_line(near_pts[sel])
+        return near_pts[sel]
 
-    la, lb = arm(ahead, room[1]), arm(behind, room[0])
+    pa, pb = arm(ahead, room[1]), arm(behind, room[0])
+    la, lb = tls_line(pa), tls_line(pb)
     if la is None or lb is None:
         return CornerMeet(i, room, None)
     q = _intersect(la[0], la[1], lb[0], lb[1])
     u, v = p - lb[0], la[0] - p
     concave = u[0] * v[1] - u[1] * v[0] > 0  # a right turn on screen (y down): away from the ink on the left
+    if concave:
+        sa = (ahead > 0) & (ahead < min(far, room[1]))
+        sb = (behind > 0) & (behind < min(far, room[0]))
+        curves = near_pts[sa][np.argsort(ahead[sa])], near_pts[sb][np.argsort(-behind[sb])]
+        crotch = _crotch_meet(p, (pa, pb), (la, lb), curves, settings)
+        if crotch is not None:
+            q, end, side = crotch
+            la, lb = ((end, la[1]), lb) if side == 0 else (la, (end, lb[1]))
     limit = max(grid_cut(settings), WEDGE_MOVE if concave else 0.0)
     if q is None or np.hypot(*(q - p)) > limit:
         return CornerMeet(i, room, None)
     return CornerMeet(i, room, q, lb[0], la[0], window[(ahead < far) | (behind < far)])
+
+
+def _crotch_meet(
+    p: np.ndarray,
+    arms: tuple[np.ndarray, np.ndarray],
+    lines: tuple[tuple[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]],
+    curves: tuple[np.ndarray, np.ndarray],
+    settings: FitSettings,
+) -> tuple[np.ndarray, np.ndarray, int] | None:
+    """Where a concave corner's straight arm meets its curved one, an arch leaving its stem (a serif
+    italic n, m, r): the arch's edge is too short and too curved for a line, so it is extrapolated as a
+    parabola to the stem's line. ``arms`` are the straight-arm points ahead and behind, ``lines`` their
+    lines, ``curves`` the points within one arm ahead and behind in the order of travel. Returns the meet,
+    a point on the curved arm near the corner (the end of its edge for the hold to the pixels) and which
+    side is curved (0 ahead, 1 behind); None where the two are not one straight and one gently curved arm
+    bulging out into the paper (a bracketed serif's fillet curves the other way and meets its stem
+    tangentially, without a tip)."""
+    straight = [tls_residual(a) <= CURVED_ARM * settings.tolerance for a in arms]
+    if straight[0] == straight[1]:
+        return None
+    side = 0 if straight[1] else 1
+    pts = curves[side]
+    if len(pts) < CROTCH_POINTS or not _bulges_out(pts):
+        return None
+    line = lines[1 - side]
+    meet = _line_parabola(line[0], line[1], pts, p)
+    beyond = pts[np.hypot(*(pts - p).T) >= 1.0]
+    if meet is None or not len(beyond):
+        return None
+    return meet, beyond[np.argmin(np.hypot(*(beyond - p).T))], side
+
+
+def _bulges_out(pts: np.ndarray) -> bool:
+    """Do points (in the order of travel) bow out of their chord to the right of travel, into the paper?"""
+    e = pts[-1] - pts[0]
+    w = pts[1:-1] - pts[0]
+    return float((e[0] * w[:, 1] - e[1] * w[:, 0]).sum()) > 0  # > 0: right of travel on screen (y down)
+
+
+def _line_parabola(c: np.ndarray, d: np.ndarray, pts: np.ndarray, p: np.ndarray) -> np.ndarray | None:
+    """The crossing nearest p of the line c + t d and a least-squares parabola through pts (in the frame
+    of their chord from p), None where they miss or the parabola bends more than a crotch's arch does."""
+    chord = _unit(pts[np.argmax(np.hypot(*(pts - p).T))] - p)
+    if chord is None:
+        return None
+    normal = np.array([-chord[1], chord[0]])
+    w = pts - p
+    c0, c1, c2 = parabola(w @ chord, w @ normal)
+    if abs(2.0 * c2) * CROTCH_RADIUS > 1.0:  # a pixel step read as a bend
+        return None
+    # the line in that frame, u = a0 + a1 t, v = b0 + b1 t, put into v = c0 + c1 u + c2 u^2
+    a0, a1 = float((c - p) @ chord), float(d @ chord)
+    b0, b1 = float((c - p) @ normal), float(d @ normal)
+    qa = c2 * a1 * a1
+    qb = c1 * a1 + 2.0 * c2 * a0 * a1 - b1
+    qc = c0 + c1 * a0 + c2 * a0 * a0 - b0
+    if abs(qa) < 1e-12:
+        roots = [] if abs(qb) < 1e-12 else [-qc / qb]
+    else:
+        disc = qb * qb - 4.0 * qa * qc
+        if disc < 0:
+            return None
+        sq = math.sqrt(disc)
+        roots = [(-qb - sq) / (2.0 * qa), (-qb + sq) / (2.0 * qa)]
+    if not roots:
+        return None
+    return min((c + t * d for t in roots), key=lambda x: math.hypot(*(x - p)))
 
 
 def grid_cut(settings: FitSettings) -> float:
