@@ -31,12 +31,14 @@ VERTEX_MIN = 0.5  # px: a few points off their curve by more than this show a ve
 # centre falls near its tip, so the pixels fill it in and the detected corner sits at the wedge's mouth, a
 # few pixels short of the tip its arms point to. A convex corner loses at most about half a pixel to the grid.
 WEDGE_MOVE = 3.0
-# a concave corner's arm bends where its points leave their line by more than this times the tolerance; a
-# curved arm is extrapolated (a parabola) only through at least CROTCH_POINTS crossings and with a radius of
-# at least CROTCH_RADIUS px: fewer, or a tighter bend, is one pixel step
+# a concave corner's arm bends where its points leave their line by more than CURVED_ARM times the
+# tolerance; its points within one arm are extrapolated (a parabola) only where they leave their own line by
+# at least CROTCH_BEND times the tolerance, through at least CROTCH_POINTS crossings and with a radius of at
+# least CROTCH_RADIUS px: fewer points, or a tighter bend, is one pixel step
 CURVED_ARM = 0.6
 CROTCH_POINTS = 6
 CROTCH_RADIUS = 3.3
+CROTCH_BEND = 0.5
 CUT_TIP = 1.5  # px: no vertex this close to a corner, where the pixel grid cut the corner's tip off
 
 
@@ -200,7 +202,8 @@ def _crotch_meet(
         return None
     side = 0 if straight[1] else 1
     pts = curves[side]
-    if len(pts) < CROTCH_POINTS or not _bulges_out(pts):
+    too_straight = tls_residual(pts) < CROTCH_BEND * settings.tolerance  # a line meets it well enough
+    if len(pts) < CROTCH_POINTS or too_straight or not _bulges_out(pts):
         return None
     line = lines[1 - side]
     meet = _line_parabola(line[0], line[1], pts, p)
