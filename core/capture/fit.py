@@ -34,11 +34,13 @@ WEDGE_MOVE = 3.0
 # a concave corner's arm bends where its points leave their line by more than CURVED_ARM times the
 # tolerance; its points within one arm are extrapolated (a parabola) only where they leave their own line by
 # at least CROTCH_BEND times the tolerance, through at least CROTCH_POINTS crossings and with a radius of at
-# least CROTCH_RADIUS px: fewer points, or a tighter bend, is one pixel step
+# least CROTCH_RADIUS px: fewer points, or a tighter bend, is one pixel step. Only where one arm is at most
+# CROTCH_ARM px long (text sizes, 48 ppem): a longer one has room for its own line to point at the tip
 CURVED_ARM = 0.6
 CROTCH_POINTS = 6
 CROTCH_RADIUS = 3.3
 CROTCH_BEND = 0.5
+CROTCH_ARM = 5.0
 CUT_TIP = 1.5  # px: no vertex this close to a corner, where the pixel grid cut the corner's tip off
 
 
@@ -168,7 +170,7 @@ def corner_meet(
     q = _intersect(la[0], la[1], lb[0], lb[1])
     u, v = p - lb[0], la[0] - p
     concave = u[0] * v[1] - u[1] * v[0] > 0  # a right turn on screen (y down): away from the ink on the left
-    if concave:
+    if concave and far <= CROTCH_ARM:
         sa = (ahead > 0) & (ahead < min(far, room[1]))
         sb = (behind > 0) & (behind < min(far, room[0]))
         curves = near_pts[sa][np.argsort(ahead[sa])], near_pts[sb][np.argsort(-behind[sb])]
