@@ -68,8 +68,9 @@ def trace_timed(image: np.ndarray, times: dict[str, list[float]]) -> None:
     marks.append(time.process_time())
     boundaries = boundaries_of(binary)
     marks.append(time.process_time())
-    settings = settings_for(boundaries, binary.graded, DEFAULT_OPTIONS)
-    corners, settings, meets = detect_all(boundaries, settings, DEFAULT_OPTIONS)
+    found: dict[int, np.ndarray] = {}
+    settings = settings_for(boundaries, binary.graded, DEFAULT_OPTIONS, found)
+    corners, settings, meets = detect_all(boundaries, settings, DEFAULT_OPTIONS, found)
     marks.append(time.process_time())
     contours = [
         pieces_to_contour(clean_pieces(fit(b.points, c, settings, DEFAULT_OPTIONS, m)))

@@ -53,18 +53,27 @@ def feature_scale(boundaries: list[Boundary]) -> float:
     return float(np.clip(stroke / 3.0, 2.4, 16.0))
 
 
-def rough(boundaries: list[Boundary], options: CaptureOptions = DEFAULT_OPTIONS) -> bool:
-    """Whether a binary image's edge was quantised twice (ROUGH_NOTCHES, CORNER_NOTCH)."""
+def rough(
+    boundaries: list[Boundary],
+    options: CaptureOptions = DEFAULT_OPTIONS,
+    found: dict[int, np.ndarray] | None = None,
+) -> bool:
+    """Whether a binary image's edge was quantised twice (ROUGH_NOTCHES, CORNER_NOTCH). ``found``, if given,
+    receives the corners detected on the clean assumption, by boundary index (detect_all reuses them when
+    that assumption holds)."""
     length = sum(_length(b) for b in boundaries)
     clean = None
     count = 0
-    for b in boundaries:
+    for k, b in enumerate(boundaries):
         at = b.points[notches(b.points)]
         if not len(at):
             continue
         if clean is None:
             clean = _settings(boundaries, BINARY_TOLERANCE, BINARY_AXIS_TOLERANCE, False, options)
-        corners = b.points[detect(b.points, clean, options)]
+        idx = detect(b.points, clean, options)
+        if found is not None:
+            found[k] = idx
+        corners = b.points[idx]
         if len(corners):
             gaps = np.hypot(*(at[:, None, :] - corners[None, :, :]).transpose(2, 0, 1)).min(axis=1)
             at = at[gaps > CORNER_NOTCH]
@@ -72,13 +81,19 @@ def rough(boundaries: list[Boundary], options: CaptureOptions = DEFAULT_OPTIONS)
     return 100.0 * count > ROUGH_NOTCHES * length
 
 
-def settings_for(boundaries: list[Boundary], graded: bool, options: CaptureOptions) -> FitSettings:
+def settings_for(
+    boundaries: list[Boundary],
+    graded: bool,
+    options: CaptureOptions,
+    found: dict[int, np.ndarray] | None = None,
+) -> FitSettings:
+    """The fit settings for these boundaries; ``found`` as for rough."""
     axis_tol = None  # clean binary pixels only: each crossing then stands for one exact 1-px interval
     if options.tolerance is not None:
         tol = options.tolerance
     elif graded:
         tol = GRADED_TOLERANCE
-    elif rough(boundaries, options):
+    elif rough(boundaries, options, found):
         tol = ROUGH_TOLERANCE
     else:
         tol, axis_tol = BINARY_TOLERANCE, BINARY_AXIS_TOLERANCE
@@ -109,16 +124,25 @@ def detect(points: np.ndarray, settings: FitSettings, options: CaptureOptions) -
 
 
 def detect_all(
-    boundaries: list[Boundary], settings: FitSettings, options: CaptureOptions
+    boundaries: list[Boundary],
+    settings: FitSettings,
+    options: CaptureOptions,
+    found: dict[int, np.ndarray] | None = None,
 ) -> tuple[list[np.ndarray], FitSettings, list[dict[int, CornerMeet]]]:
     """Stage 4 on every boundary: the corner indices of each, the settings the fit then uses (on clean
     binary pixels corners are held to the pixel centres beside them unless the image rounded its corners)
-    and, where that decision needed them, where each corner's arms meet (for the fit to reuse)."""
-    corners = [detect(b.points, settings, options) for b in boundaries]
+    and, where that decision needed them, where each corner's arms meet (for the fit to reuse).
+
+    ``found`` are corners settings_for already detected on the clean binary assumption (the same scale):
+    they stand when the settings kept its tolerance."""
+    reuse = found if found is not None and settings.tolerance == BINARY_TOLERANCE else {}
+    corners = [
+        reuse[k] if k in reuse else detect(b.points, settings, options) for k, b in enumerate(boundaries)
+    ]
     meets: list[dict[int, CornerMeet]] = [{} for _ in boundaries]
     if settings.axis_tolerance is not None:
         meets = [corner_meets(b.points, c, settings) for b, c in zip(boundaries, corners, strict=True)]
-        moves = [m.move(b.points) for b, found in zip(boundaries, meets, strict=True) for m in found.values()]
+        moves = [m.move(b.points) for b, known in zip(boundaries, meets, strict=True) for m in known.values()]
         if len(moves) and float(np.median(moves)) <= SAMPLED_CORNER_MOVE:
             settings = replace(settings, hold_corners=True)
     return corners, settings, meets
@@ -166,8 +190,9 @@ def trace_pieces(
     boundaries = boundaries_of(binary)
     if not boundaries:
         return [], (dark.shape[1], dark.shape[0])
-    settings = settings_for(boundaries, binary.graded, options)
-    corners, settings, meets = detect_all(boundaries, settings, options)
+    found: dict[int, np.ndarray] = {}
+    settings = settings_for(boundaries, binary.graded, options, found)
+    corners, settings, meets = detect_all(boundaries, settings, options, found)
     out = []
     for b, c, m in zip(boundaries, corners, meets, strict=True):
         pieces = structure(fit(b.points, c, settings, options, m), settings, options)
