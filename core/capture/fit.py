@@ -339,7 +339,7 @@ def _line_fits(pts: np.ndarray, p0: np.ndarray, p3: np.ndarray, tol: float, alon
     off = np.abs(w[:, 0] * d[1] - w[:, 1] * d[0])
     if along_axes:
         off = off / _axis_divisor(pts, d)
-    return float(off.max()) <= tol
+    return float(np.maximum.reduce(off)) <= tol
 
 
 def fit_span(

@@ -57,10 +57,11 @@ def line_rms(pts: np.ndarray) -> float:
 def parabola(u: np.ndarray, values: np.ndarray) -> np.ndarray:
     """Least-squares coefficients (c0, c1, c2) of values ~ c0 + c1 u + c2 u^2, per column of values (at
     least three distinct u)."""
-    scale = float(np.abs(u).max()) or 1.0
+    scale = float(np.maximum.reduce(np.abs(u))) or 1.0
     x = u / scale
     x2 = x * x
-    s0, s1, s2, s3, s4 = len(x), float(x.sum()), float(x2.sum()), float(x2 @ x), float(x2 @ x2)
+    s0, s1, s2 = len(x), float(np.add.reduce(x)), float(np.add.reduce(x2))
+    s3, s4 = float(x2 @ x), float(x2 @ x2)
     # the inverse of the symmetric Gram matrix [[s0 s1 s2] [s1 s2 s3] [s2 s3 s4]] by cofactors
     a00, a01, a02 = s2 * s4 - s3 * s3, s2 * s3 - s1 * s4, s1 * s3 - s2 * s2
     det = s0 * a00 + s1 * a01 + s2 * a02
@@ -70,5 +71,5 @@ def parabola(u: np.ndarray, values: np.ndarray) -> np.ndarray:
     else:
         a11, a12, a22 = s0 * s4 - s2 * s2, s1 * s2 - s0 * s3, s0 * s2 - s1 * s1
         inverse = np.array([[a00, a01, a02], [a01, a11, a12], [a02, a12, a22]]) / det
-        coef = inverse @ np.array([values.sum(axis=0), x @ values, x2 @ values])
+        coef = inverse @ np.array([np.add.reduce(values, axis=0), x @ values, x2 @ values])
     return coef / np.array([1.0, scale, scale * scale]).reshape((3,) + (1,) * (coef.ndim - 1))

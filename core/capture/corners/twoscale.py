@@ -14,6 +14,7 @@ neighbourhood: where they fit far better than one smooth arc or two lines, both 
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from functools import partial
 
@@ -70,8 +71,12 @@ def arc_fits(points: np.ndarray, near: np.ndarray, d: np.ndarray, reach: float) 
         return np.inf, np.inf
     u = d / reach
     v = np.column_stack([np.ones_like(u), u, u * u])
-    coef = parabola(u, points[near])
-    smooth = float(np.sqrt(((v @ coef - points[near]) ** 2).sum(axis=1).mean()))
+    pts = points[near]
+    coef = parabola(u, pts)
+    square = np.add.reduce((v @ coef - pts) ** 2, axis=1)
+    smooth = math.sqrt(
+        float(np.add.reduce(square)) / len(square)
+    )  # np.mean's arithmetic, without its overhead
     nb, na = len(before), len(after)
     corner = np.sqrt((nb * line_rms(points[before]) ** 2 + na * line_rms(points[after]) ** 2) / (nb + na))
     return smooth, float(corner)
@@ -151,11 +156,11 @@ def corner_pair(
     scatter = _run_scatter(pts, a, b)
     sse = _run_sse(*scatter)
     head, tail = sse[:c], sse[c : 2 * c]  # runs pts[:cut] and pts[cut:]
-    best2 = float((head + tail).min())
+    best2 = float(np.minimum.reduce(head + tail))
     three = head[j - 2] + sse[2 * c :] + tail[k - 2]
     if len(three) == 0:
         return None
-    if bar is not None and float(np.sqrt(three.min() / m)) > bar(float(np.sqrt(best2 / m))):
+    if bar is not None and float(np.sqrt(np.minimum.reduce(three) / m)) > bar(float(np.sqrt(best2 / m))):
         return None
     ang = _run_angles(pts, a, b, *scatter)
     first, last = ang[j - 2], ang[c + k - 2]  # the runs pts[:j] and pts[k:]
