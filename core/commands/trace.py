@@ -17,7 +17,6 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-import tempfile
 from functools import partial
 from pathlib import Path
 
@@ -29,6 +28,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 from core.capture.options import FITTERS  # noqa: E402
 from core.errors import GlyphsmithError  # noqa: E402
+from core.io.atomic_file import atomic_path  # noqa: E402
 from core.parallel import interrupts_held, ordered_map  # noqa: E402
 
 HELP = "trace bitmap images (PNG, JPEG, BMP, TIFF, WebP) into glyph outlines"
@@ -78,18 +78,11 @@ def add_arguments(parser) -> None:
 
 
 def write_atomic(path: Path, data: str) -> None:
-    """Write text to a temporary sibling and move it over ``path``: never a half-written file, and no
+    """Write text through a temporary sibling (``core.io.atomic_file``): never a half-written file, and no
     temporary left behind by a Ctrl-C (held off from creating the temporary until it is moved)."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    with interrupts_held():
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as f:
-                f.write(data)
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
+    with interrupts_held(), atomic_path(path) as tmp:
+        tmp.write_text(data, encoding="utf-8")
 
 
 class _Progress:
