@@ -7,14 +7,16 @@ STAMP := $(VENV)/.installed
 # Bytecode of the project's own sources, written once: an editable install gets none from pip, and with
 # PYTHONDONTWRITEBYTECODE set every command would compile core/ again (~60 ms of each start-up).
 COMPILE := $(BIN)/python -m compileall -q core app
-# Debian packages: Qt's xcb platform plugin needs the xcb-* libraries for a real window; Xvfb runs the
-# window test; DejaVu and TeX Gyre are the real fonts of the round-trip tests; potrace is the tracing peer.
+# Debian packages: gcc and the Python headers build the C inner loops; Qt's xcb platform plugin needs the
+# xcb-* libraries for a real window; Xvfb runs the window test; DejaVu and TeX Gyre are the real fonts of the round-trip tests; potrace is the tracing peer.
 DEBS := libxcb-cursor0 libxcb-icccm4 libxcb-keysyms1 libxcb-image0 libxcb-render-util0 libxcb-xinerama0 \
-        libxcb-xkb1 libxkbcommon-x11-0 libegl1 libgl1 libfontconfig1 xvfb xauth fonts-dejavu-core fonts-texgyre potrace
+        libxcb-xkb1 libxkbcommon-x11-0 libegl1 libgl1 libfontconfig1 xvfb xauth gcc python3-dev \
+        fonts-dejavu-core fonts-texgyre potrace
 
 .PHONY: run test lint bench deps venv clean
 
-$(STAMP): pyproject.toml
+# the C inner loops of the capture pipeline are built by the editable install: a change to them rebuilds
+$(STAMP): pyproject.toml $(wildcard core/capture/_*.c)
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/pip install -q --upgrade pip
 	$(BIN)/pip install -q -e '.[dev]'
@@ -49,4 +51,4 @@ bench: $(STAMP)
 	for f in bench/bench_*.py; do echo "== $$f"; $(BIN)/python $$f || exit 1; done
 
 clean:
-	rm -rf $(VENV) build *.egg-info
+	rm -rf $(VENV) build *.egg-info core/capture/_*.so

@@ -20,6 +20,8 @@ from functools import lru_cache
 
 import numpy as np
 
+from core.capture import _bezier
+
 
 @dataclass(frozen=True, slots=True)
 class CubicFit:
@@ -181,12 +183,11 @@ def distances_to_curve(control: np.ndarray, points: np.ndarray, m: int | None = 
 
 def distances_to_polyline(poly: np.ndarray, points: np.ndarray) -> np.ndarray:
     """Distance of each point to an open polyline (m, 2)."""
-    a, ab = poly[:-1], np.diff(poly, axis=0)
-    ll = np.maximum((ab * ab).sum(axis=1), 1e-12)
-    wx = points[:, 0, None] - a[:, 0]
-    wy = points[:, 1, None] - a[:, 1]
-    u = np.clip((wx * ab[:, 0] + wy * ab[:, 1]) / ll, 0.0, 1.0)
-    return np.hypot(wx - u * ab[:, 0], wy - u * ab[:, 1]).min(axis=1)
+    poly = np.ascontiguousarray(poly, float)
+    points = np.ascontiguousarray(points, float)
+    out = np.empty(len(points))
+    _bezier.polyline_distances(poly, len(poly), points, len(points), out)
+    return out
 
 
 def _worst_distance(
