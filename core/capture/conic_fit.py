@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from core.capture import _conic
+
 SQRT_HALF = 0.5**0.5
 
 
@@ -57,19 +59,10 @@ def circle_nodes(centre: np.ndarray, radius: float) -> list[tuple[np.ndarray, np
     return list(zip(nodes, apexes, strict=True))
 
 
-def conic_points(p0, apex, p2, w, t: np.ndarray) -> np.ndarray:
-    """Points of the conic at parameters t (n,) -> (n, 2); for weights w of shape (k,), (k, n, 2)."""
-    s = 1.0 - t
-    w = np.asarray(w, float)[..., None]
-    b0, b1, b2 = s * s, 2 * w * s * t, t * t
-    den = b0 + b1 + b2
-    return (b0[..., None] * p0 + b1[..., None] * apex + b2[..., None] * p2) / den[..., None]
-
-
 def fit_conic_weight(points, p0, p2, d0, d2) -> tuple[np.ndarray, float, float] | None:
     """Best conic from p0 (tangent d0) to p2 (arriving along d2): (apex, max deviation, weight), or None
     when the tangents do not meet in front of both ends."""
-    p0, p2 = np.asarray(p0, float), np.asarray(p2, float)
+    p0, p2 = np.ascontiguousarray(p0, float), np.ascontiguousarray(p2, float)
     cross = d0[0] * d2[1] - d0[1] * d2[0]
     if abs(cross) < 1e-3:
         return None
@@ -79,11 +72,15 @@ def fit_conic_weight(points, p0, p2, d0, d2) -> tuple[np.ndarray, float, float] 
     if t0 <= 0 or t2 <= 0:
         return None
     apex = p0 + t0 * d0
-    pts = np.asarray(points, float)
-    dense = np.linspace(0.0, 1.0, 129)
+    pts = np.ascontiguousarray(points, float)
 
-    def deviations(weights) -> np.ndarray:  # max deviation of the conic of each weight, all at once
-        return _max_deviations(pts, conic_points(p0, apex, p2, weights, dense))
+    def deviations(weights) -> np.ndarray:
+        # max distance of the points to the conic of each weight, measured to its vertices at t = k / 128
+        # (fine enough at 129; _conic.max_deviations)
+        w = np.asarray(weights, float)
+        out = np.empty(len(w))
+        _conic.max_deviations(pts, len(pts), p0, apex, p2, w, len(w), out)
+        return out
 
     coarse = np.geomspace(0.1, 3.0, 25)
     best = coarse[int(np.argmin(deviations(coarse)))]  # the first of equal deviations, as a scan keeps
@@ -94,16 +91,3 @@ def fit_conic_weight(points, p0, p2, d0, d2) -> tuple[np.ndarray, float, float] 
         lo, hi = (lo, m2) if e1 < e2 else (m1, hi)
     w = 0.5 * (lo + hi)
     return apex, float(deviations([w])[0]), float(w)
-
-
-def _max_deviations(pts: np.ndarray, polylines: np.ndarray) -> np.ndarray:
-    """Max distance of the points to each dense polyline (k, m, 2) (distance to its vertices, fine enough at
-    129), a few polylines at a time so the (points x vertices) arrays stay small."""
-    if len(pts) == 0:
-        return np.zeros(len(polylines))
-    step = max(1, 60_000 // (len(pts) * polylines.shape[1]))
-    out = []
-    for k in range(0, len(polylines), step):
-        d2 = ((pts[None, :, None, :] - polylines[k : k + step, None, :, :]) ** 2).sum(axis=3)
-        out.append(np.sqrt(d2.min(axis=2)).max(axis=1))
-    return np.concatenate(out)

@@ -15,12 +15,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from core.capture import _corner
 from core.capture.arclength import cumulative_length, indices_near, points_at
 from core.capture.bezier_fit import AXIS_FLOOR, distances_to_curve, fit_cubic
 from core.capture.boundary import polygon_area
 from core.capture.conic_fit import circle_nodes, fit_circle, fit_conic_weight
 from core.capture.rational_fit import fit_rational
-from core.capture.small_fits import parabola, tls_line, tls_residual
+from core.capture.small_fits import parabola
 from core.capture.smooth import smooth_boundary
 
 SQRT_HALF = 0.5**0.5
@@ -144,27 +145,14 @@ def corner_meet(
 
     near_pts = raw[window]
 
-    def arm(dist: np.ndarray, limit: float) -> tuple[np.ndarray, np.ndarray] | None:
-        # skip the points the pixel grid cut off at both ends; a short edge keeps more of them
-        for skip in (near, 0.5 * near):
-            beyond = dist > skip
-            sel = beyond & (dist < min(far, limit - skip))
-            count = np.count_nonzero(sel)
-            if count >= 3:
-                break
-        # a straight arm reaches on while a line still fits it: a longer run of pixel steps gives its
-        # direction far better than the few steps next to the corner
-        reach, end = far, min(limit - skip, longest)
-        while count >= 3 and reach < end:
-            reach *= 1.5
-            longer = beyond & (dist < min(reach, end))
-            if tls_residual(near_pts[longer]) > 0.75 * settings.tolerance:
-                break
-            sel, count = longer, np.count_nonzero(longer)
-        return near_pts[sel]
+    def arm(dist: np.ndarray, limit: float) -> tuple[tuple[np.ndarray, np.ndarray] | None, float]:
+        # its line (None for fewer than two points) and how far its points stray from it (_corner.arm)
+        line = np.empty(4)
+        count, residual = _corner.arm(near_pts, dist, len(dist), near, far, limit, longest, reach_fit, line)
+        return ((line[:2], line[2:]) if count >= 2 else None), residual
 
-    pa, pb = arm(ahead, room[1]), arm(behind, room[0])
-    la, lb = tls_line(pa), tls_line(pb)
+    reach_fit = 0.75 * settings.tolerance  # a straight arm reaches on while a line fits it this well
+    (la, ra), (lb, rb) = arm(ahead, room[1]), arm(behind, room[0])
     if la is None or lb is None:
         return CornerMeet(i, room, None)
     q = _intersect(la[0], la[1], lb[0], lb[1])
@@ -174,7 +162,7 @@ def corner_meet(
         sa = (ahead > 0) & (ahead < min(far, room[1]))
         sb = (behind > 0) & (behind < min(far, room[0]))
         curves = near_pts[sa][np.argsort(ahead[sa])], near_pts[sb][np.argsort(-behind[sb])]
-        crotch = _crotch_meet(p, (pa, pb), (la, lb), curves, settings)
+        crotch = _crotch_meet(p, (ra, rb), (la, lb), curves, settings)
         if crotch is not None:
             q, end, side = crotch
             la, lb = ((end, la[1]), lb) if side == 0 else (la, (end, lb[1]))
@@ -186,25 +174,26 @@ def corner_meet(
 
 def _crotch_meet(
     p: np.ndarray,
-    arms: tuple[np.ndarray, np.ndarray],
+    strays: tuple[float, float],
     lines: tuple[tuple[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]],
     curves: tuple[np.ndarray, np.ndarray],
     settings: FitSettings,
 ) -> tuple[np.ndarray, np.ndarray, int] | None:
     """Where a concave corner's straight arm meets its curved one, an arch leaving its stem (a serif
     italic n, m, r): the arch's edge is too short and too curved for a line, so it is extrapolated as a
-    parabola to the stem's line. ``arms`` are the straight-arm points ahead and behind, ``lines`` their
-    lines, ``curves`` the points within one arm ahead and behind in the order of travel. Returns the meet,
-    a point on the curved arm near the corner (the end of its edge for the hold to the pixels) and which
-    side is curved (0 ahead, 1 behind); None where the two are not one straight and one gently curved arm
-    bulging out into the paper (a bracketed serif's fillet curves the other way and meets its stem
-    tangentially, without a tip)."""
-    straight = [tls_residual(a) <= CURVED_ARM * settings.tolerance for a in arms]
+    parabola to the stem's line. ``strays`` are how far the straight arms' points ahead and behind
+    lie from their ``lines`` at most, ``curves`` the points within one arm ahead and behind in the order of
+    travel. Returns the meet, a point on the curved arm near the corner (the end of its edge for the hold
+    to the pixels) and which side is curved (0 ahead, 1 behind); None where the two are not one straight
+    and one gently curved arm bulging out into the paper (a bracketed serif's fillet curves the other way
+    and meets its stem tangentially, without a tip)."""
+    straight = [r <= CURVED_ARM * settings.tolerance for r in strays]
     if straight[0] == straight[1]:
         return None
     side = 0 if straight[1] else 1
     pts = curves[side]
-    too_straight = tls_residual(pts) < CROTCH_BEND * settings.tolerance  # a line meets it well enough
+    # a line meets it well enough
+    too_straight = _corner.tls_residual(pts, len(pts)) < CROTCH_BEND * settings.tolerance
     if len(pts) < CROTCH_POINTS or too_straight or not _bulges_out(pts):
         return None
     line = lines[1 - side]
@@ -269,58 +258,18 @@ def place_corner(raw: np.ndarray, meet: CornerMeet, settings: FitSettings) -> np
     if not settings.hold_corners and math.hypot(*(q - p)) <= grid_cut(settings):
         return q
     # binary pixels: the corner may not move where its two edges would put a pixel centre beside it on the
-    # wrong side (a notch's last paper pixel inside the ink): it stops short, towards the detected point
-    ink, paper = _centres_beside(raw, meet.near)
-    centres = np.vstack([ink, paper])
-    want = np.repeat([1.0, -1.0], len(ink))  # ink on the left of travel, paper on the right
-    by_p = np.hypot(*(centres - p).T) < 1.5
-    for lam in (1.0, 0.75, 0.5, 0.25):
-        c = p + lam * (q - p)
-        local = by_p | (np.hypot(*(centres - c).T) < 1.5)
-        if _corner_keeps(meet.behind, c, meet.ahead, centres[local], want[local]):
-            return c
-    return p
-
-
-def _centres_beside(raw: np.ndarray, idx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The ink and the paper pixel centre either side of each boundary point idx (binary crossings: half a
-    pixel along the crossing axis; ink lies on the left of travel, as core.capture.boundary orients it)."""
-    n = len(raw)
-    pts = raw[idx]
-    travel = raw[(idx + 1) % n] - raw[(idx - 1) % n]
-    rows = _on_rows(pts)
-    half = np.empty((len(pts), 2))
-    half[:, 0] = 0.5 * rows
-    half[:, 1] = 0.5 * ~rows
-    # the axis component of the left of travel on screen (y down), (travel_y, -travel_x)
-    side = np.sign(np.where(rows, travel[:, 1], -travel[:, 0]))[:, None]
-    return pts + side * half, pts - side * half
-
-
-def _corner_keeps(a: np.ndarray, c: np.ndarray, b: np.ndarray, pts: np.ndarray, want: np.ndarray) -> bool:
-    """Does the path a -> c -> b keep each pixel centre on its side (``want`` +1: left of travel, the ink;
-    -1: right, the paper), each judged by the nearer of the path's two edges?"""
-    if len(pts) == 0:
-        return True
-    best = side = None
-    for u, v in ((a, c), (c, b)):
-        e = v - u
-        ll = max(float(e @ e), 1e-12)
-        w = pts - u
-        t = np.minimum(np.maximum((w @ e) / ll, 0.0), 1.0)
-        dist = np.hypot(*(w - t[:, None] * e).T)
-        # left of travel on screen (y down) is where e x w < 0
-        s = -np.sign(e[0] * w[:, 1] - e[1] * w[:, 0])
-        if best is None:
-            best, side = dist, s
-        else:
-            side = np.where(dist < best, s, side)
-    return not np.any(side * want < 0)
+    # wrong side (a notch's last paper pixel inside the ink): it stops short, towards the detected point, at
+    # the first of 1, 3/4, 1/2, 1/4 of the way that keeps the ink and the paper centre beside each point near
+    # the corner (half a pixel along its crossing axis) on the left and the right of the path behind ->
+    # corner -> ahead, each judged by the nearer edge where it lies within 1.5 px of either corner position
+    near = meet.near
+    lam = _corner.hold(raw, len(raw), near, len(near), p, q, meet.behind, meet.ahead)
+    return p + lam * (q - p) if lam > 0 else p
 
 
 def corner_meets(points: np.ndarray, corners: np.ndarray, settings: FitSettings) -> dict[int, CornerMeet]:
     """Where the arms of each corner (indices ascending) meet, by boundary index."""
-    raw = np.asarray(points, float)
+    raw = np.ascontiguousarray(points, float)  # the C loops read it as a buffer
     s, total = cumulative_length(raw)
     rooms = corner_room(s, total, corners)
     pairs = zip(corners, rooms, strict=True)
@@ -584,7 +533,7 @@ def _fit_boundary(
     points: np.ndarray, corners: np.ndarray, settings: FitSettings, meets: dict[int, CornerMeet]
 ) -> tuple[list[Piece], list[int]]:
     """Pieces and the boundary index each piece starts at."""
-    raw = np.asarray(points, float)
+    raw = np.ascontiguousarray(points, float)  # the C loops read it as a buffer
     n = len(raw)
     s_raw, total_raw = cumulative_length(raw)
     if len(corners) == 0 and settings.conics:

@@ -3,7 +3,8 @@
 numpy.linalg's SVD-based solvers cost tens of microseconds a call whatever the size; these fits are a few
 sums: a total least-squares line from the eigen-decomposition of the 2 x 2 scatter matrix, a parabola from
 its 3 x 3 normal equations solved by cofactors (abscissae scaled to [-1, 1] first, which keeps them well
-conditioned).
+conditioned). The line's direction and the points' largest distance from it, which corner refinement asks
+for in its inner loop, are in C (_small_fits.h, by the same method).
 """
 
 from __future__ import annotations
@@ -19,32 +20,6 @@ def _scatter(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, float
     cx, cy = c.tolist()
     dx, dy = pts[:, 0] - cx, pts[:, 1] - cy
     return c, dx, dy, float(dx @ dx), float(dx @ dy), float(dy @ dy)
-
-
-def _direction(a: float, b: float, d: float) -> tuple[float, float]:
-    """Unit eigenvector of the larger eigenvalue of the symmetric [[a b] [b d]]."""
-    big = 0.5 * (a + d) + math.hypot(0.5 * (a - d), b)
-    # from whichever row of (S - big I) is the better conditioned
-    v = (big - d, b) if a >= d else (b, big - a)
-    n = math.hypot(*v)
-    return (v[0] / n, v[1] / n) if n > 0 else (1.0, 0.0)
-
-
-def tls_line(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
-    """Total least-squares line (centroid, unit direction) of at least two points."""
-    if len(pts) < 2:
-        return None
-    c, _, _, a, b, d = _scatter(pts)
-    return c, np.array(_direction(a, b, d))
-
-
-def tls_residual(pts: np.ndarray) -> float:
-    """Largest distance of the points from their total least-squares line (0 for fewer than two)."""
-    if len(pts) < 2:
-        return 0.0
-    _, dx, dy, a, b, d = _scatter(pts)
-    ux, uy = _direction(a, b, d)
-    return float(np.maximum.reduce(np.abs(dx * uy - dy * ux)))
 
 
 def line_rms(pts: np.ndarray) -> float:

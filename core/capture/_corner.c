@@ -1,0 +1,227 @@
+/* Inner loops of corner refinement (core.capture.fit: corner_meet, place_corner), in C: every corner of every
+ * glyph runs them on a few tens of points, where numpy's per-call overhead is most of the cost.
+ *
+ * Arrays come in through the buffer protocol (_buffers.h); results go into buffers the caller allocated.
+ */
+#include "_buffers.h"
+#include "_small_fits.h"
+
+static inline double smaller(double a, double b) { return b < a ? b : a; } /* Python's min(a, b) */
+
+/* Indices k of the points with lo < dist[k] < hi, in order; returns how many. */
+static Py_ssize_t select_between(const double *dist, Py_ssize_t n, double lo, double hi, Py_ssize_t *sel)
+{
+    Py_ssize_t m = 0;
+    for (Py_ssize_t k = 0; k < n; k++)
+        if (dist[k] > lo && dist[k] < hi)
+            sel[m++] = k;
+    return m;
+}
+
+/* One straight arm of a corner: the points at arc distance `dist` (from the corner, along the arm) between
+ * `skip` and the arm's reach. The points the pixel grid cut off next to the corner are skipped (`near`, or
+ * half that where a short edge leaves fewer than three points); the arm reaches `far`, and on in steps of
+ * 1.5 while a line still fits within `max_residual` (a longer run of pixel steps gives the direction far
+ * better than the few steps next to the corner), but never past `limit - skip` (the next corner) or
+ * `longest`. Returns the number of points chosen; fills `line` with their total least-squares line
+ * (centroid x, y, unit direction x, y) when there are at least two, and `*residual` with their largest
+ * distance from it. */
+static Py_ssize_t straight_arm(const double *pts, const double *dist, Py_ssize_t n, double near, double far,
+                               double limit, double longest, double max_residual, Py_ssize_t *sel,
+                               Py_ssize_t *longer, double *line, double *residual)
+{
+    double skip = near;
+    Py_ssize_t m = select_between(dist, n, skip, smaller(far, limit - skip), sel);
+    if (m < 3) {
+        skip = 0.5 * near;
+        m = select_between(dist, n, skip, smaller(far, limit - skip), sel);
+    }
+    double reach = far, end = smaller(limit - skip, longest);
+    while (m >= 3 && reach < end) {
+        reach *= 1.5;
+        Py_ssize_t m2 = select_between(dist, n, skip, smaller(reach, end), longer);
+        if (small_tls_residual(pts, longer, m2) > max_residual)
+            break;
+        Py_ssize_t *swap = sel;
+        sel = longer;
+        longer = swap;
+        m = m2;
+    }
+    *residual = 0.0;
+    if (m >= 2) {
+        Scatter sc = small_scatter(pts, sel, m);
+        small_direction(&sc, &line[2], &line[3]);
+        line[0] = sc.cx;
+        line[1] = sc.cy;
+        *residual = small_line_distance(pts, sel, m, &sc, line[2], line[3]);
+    }
+    return m;
+}
+
+static PyObject *py_arm(PyObject *self, PyObject *args)
+{
+    PyObject *pts_obj, *dist_obj, *line_obj;
+    Py_ssize_t n;
+    double near, far, limit, longest, max_residual;
+    if (!PyArg_ParseTuple(args, "OOndddddO", &pts_obj, &dist_obj, &n, &near, &far, &limit, &longest,
+                          &max_residual, &line_obj))
+        return NULL;
+    Py_buffer v[3];
+    if (get_doubles(pts_obj, &v[0], 2 * n, 0, "points") < 0)
+        return NULL;
+    if (get_doubles(dist_obj, &v[1], n, 0, "dist") < 0) {
+        release_all(v, 1);
+        return NULL;
+    }
+    if (get_doubles(line_obj, &v[2], 4, 1, "line") < 0) {
+        release_all(v, 2);
+        return NULL;
+    }
+    Py_ssize_t *sel = PyMem_Malloc(2 * (n + 1) * sizeof(Py_ssize_t));
+    if (sel == NULL) {
+        release_all(v, 3);
+        return PyErr_NoMemory();
+    }
+    double residual;
+    Py_ssize_t m = straight_arm(v[0].buf, v[1].buf, n, near, far, limit, longest, max_residual, sel, sel + n + 1,
+                                v[2].buf, &residual);
+    PyMem_Free(sel);
+    release_all(v, 3);
+    return Py_BuildValue("nd", m, residual);
+}
+
+static PyObject *py_tls_residual(PyObject *self, PyObject *args)
+{
+    PyObject *pts_obj;
+    Py_ssize_t n;
+    if (!PyArg_ParseTuple(args, "On", &pts_obj, &n))
+        return NULL;
+    Py_buffer v;
+    if (get_doubles(pts_obj, &v, 2 * n, 0, "points") < 0)
+        return NULL;
+    double r = small_tls_residual(v.buf, NULL, n);
+    PyBuffer_Release(&v);
+    return PyFloat_FromDouble(r);
+}
+
+static inline double sign(double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : x); } /* numpy's: NaN stays NaN */
+
+/* x mod 1 as numpy has it (the result in [0, 1)). */
+static inline double mod1(double x)
+{
+    double r = fmod(x, 1.0);
+    return (r != 0 && r < 0) ? r + 1.0 : r;
+}
+
+/* The ink and the paper pixel centre either side of boundary point i of the n in raw (binary crossings: half a
+ * pixel along the crossing axis, the one between horizontal neighbours on a row of centres, y = k + 1/2; ink
+ * lies on the left of travel, as core.capture.boundary orients it). */
+static void centres_beside(const double *raw, Py_ssize_t n, Py_ssize_t i, double *ink, double *paper)
+{
+    const double *p = raw + 2 * i, *next = raw + 2 * ((i + 1) % n), *prev = raw + 2 * ((i + n - 1) % n);
+    int row = fabs(mod1(p[1]) - 0.5) < 1e-6;
+    double hx = row ? 0.5 : 0.0, hy = row ? 0.0 : 0.5;
+    /* the axis component of the left of travel on screen (y down), (travel_y, -travel_x) */
+    double side = sign(row ? next[1] - prev[1] : -(next[0] - prev[0]));
+    ink[0] = p[0] + side * hx;
+    ink[1] = p[1] + side * hy;
+    paper[0] = p[0] - side * hx;
+    paper[1] = p[1] - side * hy;
+}
+
+/* Distance of point w from the segment u -> v and on which side of it the point lies (+1 left of travel on
+ * screen, y down; -1 right). */
+static inline double edge_distance(const double *u, const double *v, const double *w, double *side)
+{
+    double ex = v[0] - u[0], ey = v[1] - u[1];
+    double ll = ex * ex + ey * ey;
+    ll = ll > 1e-12 ? ll : 1e-12;
+    double wx = w[0] - u[0], wy = w[1] - u[1];
+    double t = (wx * ex + wy * ey) / ll;
+    t = t < 0.0 ? 0.0 : t;
+    t = t > 1.0 ? 1.0 : t;
+    *side = -sign(ex * wy - ey * wx);
+    return hypot(wx - t * ex, wy - t * ey);
+}
+
+/* Does the path a -> c -> b keep the pixel centre w on its side (want +1: left of travel, the ink; -1: right,
+ * the paper), judged by the nearer of the path's two edges? */
+static int keeps(const double *a, const double *c, const double *b, const double *w, double want)
+{
+    double first, second;
+    double d1 = edge_distance(a, c, w, &first), d2 = edge_distance(c, b, w, &second);
+    return !((d2 < d1 ? second : first) * want < 0);
+}
+
+/* How far (0 to 1) corner p may move towards q: the first of 1, 3/4, 1/2, 1/4 where the path behind -> corner
+ * -> ahead keeps every pixel centre beside the boundary points idx on its own side, each centre judged where
+ * it lies within 1.5 px of p or of the moved corner; 0 where none does. */
+static double hold_towards(const double *raw, Py_ssize_t n, const int64_t *idx, Py_ssize_t m, const double *p,
+                           const double *q, const double *behind, const double *ahead, double *centres)
+{
+    /* centres: ink of each point, then paper of each */
+    for (Py_ssize_t k = 0; k < m; k++)
+        centres_beside(raw, n, idx[k], centres + 2 * k, centres + 2 * (m + k));
+    static const double steps[] = {1.0, 0.75, 0.5, 0.25};
+    for (int s = 0; s < 4; s++) {
+        double lam = steps[s];
+        double c[2] = {p[0] + lam * (q[0] - p[0]), p[1] + lam * (q[1] - p[1])};
+        int ok = 1;
+        for (Py_ssize_t k = 0; k < 2 * m && ok; k++) {
+            const double *w = centres + 2 * k;
+            if (hypot(w[0] - p[0], w[1] - p[1]) < 1.5 || hypot(w[0] - c[0], w[1] - c[1]) < 1.5)
+                ok = keeps(behind, c, ahead, w, k < m ? 1.0 : -1.0);
+        }
+        if (ok)
+            return lam;
+    }
+    return 0.0;
+}
+
+static PyObject *py_hold(PyObject *self, PyObject *args)
+{
+    PyObject *raw_obj, *idx_obj, *p_obj, *q_obj, *behind_obj, *ahead_obj;
+    Py_ssize_t n, m;
+    if (!PyArg_ParseTuple(args, "OnOnOOOO", &raw_obj, &n, &idx_obj, &m, &p_obj, &q_obj, &behind_obj, &ahead_obj))
+        return NULL;
+    Py_buffer v[6];
+    if (get_doubles(raw_obj, &v[0], 2 * n, 0, "raw") < 0)
+        return NULL;
+    if (get_indices(idx_obj, &v[1], m, n, "indices") < 0) {
+        release_all(v, 1);
+        return NULL;
+    }
+    PyObject *pairs[] = {p_obj, q_obj, behind_obj, ahead_obj};
+    for (int k = 0; k < 4; k++) {
+        if (get_doubles(pairs[k], &v[2 + k], 2, 0, "point") < 0) {
+            release_all(v, 2 + k);
+            return NULL;
+        }
+    }
+    double *centres = PyMem_Malloc((4 * m + 1) * sizeof(double));
+    if (centres == NULL) {
+        release_all(v, 6);
+        return PyErr_NoMemory();
+    }
+    double lam = hold_towards(v[0].buf, n, v[1].buf, m, v[2].buf, v[3].buf, v[4].buf, v[5].buf, centres);
+    PyMem_Free(centres);
+    release_all(v, 6);
+    return PyFloat_FromDouble(lam);
+}
+
+static PyMethodDef methods[] = {
+    {"arm", py_arm, METH_VARARGS,
+     "arm(points, dist, n, near, far, limit, longest, max_residual, line) -> (count, residual): a corner's "
+     "straight arm, its line into line (centroid, direction) when count >= 2"},
+    {"tls_residual", py_tls_residual, METH_VARARGS,
+     "tls_residual(points, n): largest distance of the points from their total least-squares line"},
+    {"hold", py_hold, METH_VARARGS,
+     "hold(raw, n, indices, m, p, q, behind, ahead) -> lam: how far corner p may move towards q keeping the "
+     "pixel centres beside the points on their sides"},
+    {NULL, NULL, 0, NULL},
+};
+
+static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_corner", "Inner loops of corner refinement.", -1,
+                                    methods};
+
+PyMODINIT_FUNC PyInit__corner(void) { return PyModule_Create(&module); }
