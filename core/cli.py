@@ -13,6 +13,7 @@ import os
 import sys
 
 from core.errors import GlyphsmithError
+from core.startup import imports_uncollected
 
 # name -> module; add one line per subcommand.
 SUBCOMMANDS: dict[str, str] = {
@@ -39,7 +40,8 @@ def _dispatch(argv: list[str]) -> int:
     name = argv[0] if argv else ""
     for cmd, module_name in SUBCOMMANDS.items():
         if cmd == name:
-            module = importlib.import_module(module_name)
+            with imports_uncollected():
+                module = importlib.import_module(module_name)
             p = sub.add_parser(cmd, help=module.HELP, description=module.HELP)
             module.add_arguments(p)
             p.set_defaults(func=module.run)

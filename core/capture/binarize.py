@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from core.capture.median import median
 from core.capture.options import DEFAULT_OPTIONS, CaptureOptions
 
 UNEVEN_LIGHT = (
@@ -56,7 +57,7 @@ def _block_size(shape: tuple[int, ...], requested: int) -> int:
 def _median(values: np.ndarray) -> float:
     """The median; of a constant array (each side of a binary image) without sorting anything."""
     first = values.flat[0]
-    return float(first) if values.min() == values.max() else float(np.median(values))
+    return float(first) if values.min() == values.max() else median(values)
 
 
 def _split(values: np.ndarray) -> tuple[float, float, np.ndarray]:

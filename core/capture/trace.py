@@ -16,6 +16,7 @@ from core.capture.corners import detect_corners
 from core.capture.fit import CornerMeet, FitSettings, Piece, corner_meets, fit_boundary
 from core.capture.g2 import harmonise
 from core.capture.load import load_image
+from core.capture.median import median
 from core.capture.options import DEFAULT_OPTIONS, FITTERS, CaptureOptions
 from core.capture.place import place_contours
 from core.capture.structure import clean_pieces, pieces_to_contour
@@ -143,7 +144,7 @@ def detect_all(
     if settings.axis_tolerance is not None:
         meets = [corner_meets(b.points, c, settings) for b, c in zip(boundaries, corners, strict=True)]
         moves = [m.move(b.points) for b, known in zip(boundaries, meets, strict=True) for m in known.values()]
-        if len(moves) and float(np.median(moves)) <= SAMPLED_CORNER_MOVE:
+        if len(moves) and median(moves) <= SAMPLED_CORNER_MOVE:
             settings = replace(settings, hold_corners=True)
     return corners, settings, meets
 

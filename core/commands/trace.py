@@ -30,6 +30,7 @@ from core.capture.options import FITTERS  # noqa: E402
 from core.errors import GlyphsmithError  # noqa: E402
 from core.io.atomic_file import atomic_path  # noqa: E402
 from core.parallel import interrupts_held, ordered_map  # noqa: E402
+from core.startup import imports_uncollected  # noqa: E402
 
 HELP = "trace bitmap images (PNG, JPEG, BMP, TIFF, WebP) into glyph outlines"
 MIN_PARALLEL = 8  # images: below this a pool's start-up costs more than it saves
@@ -170,7 +171,8 @@ def _lost(image: str):
 
 
 def run(args) -> int:
-    with interrupts_held():  # a Ctrl-C now stops the command cleanly once the imports are done
+    # a Ctrl-C stops the command cleanly once the imports are done
+    with interrupts_held(), imports_uncollected():
         import core.capture.svg
         import core.capture.trace  # noqa: F401  (imported before the workers fork, so they need not)
 
