@@ -209,6 +209,64 @@ static PyObject *py_hold(PyObject *self, PyObject *args)
     return PyFloat_FromDouble(lam);
 }
 
+/* The boundary points start .. stop - 1 (indices mod n) between two nodes p0 and p3, less those within cut0 of
+ * p0 or cut3 of p3 (a negative cut keeps them all): the points the pixel grid cut off next to a corner say
+ * nothing of the edges. Copies them, and the same points of a second loop `also` if given, in order into
+ * out and out_also; returns how many. */
+static Py_ssize_t span_points(const double *raw, const double *also, Py_ssize_t n, Py_ssize_t start, Py_ssize_t stop,
+                              const double *p0, double cut0, const double *p3, double cut3, double *out,
+                              double *out_also)
+{
+    Py_ssize_t m = 0;
+    for (Py_ssize_t k = start; k < stop; k++) {
+        Py_ssize_t i = ((k % n) + n) % n;
+        const double *p = raw + 2 * i;
+        if (cut0 >= 0 && !(hypot(p[0] - p0[0], p[1] - p0[1]) > cut0))
+            continue;
+        if (cut3 >= 0 && !(hypot(p[0] - p3[0], p[1] - p3[1]) > cut3))
+            continue;
+        out[2 * m] = p[0];
+        out[2 * m + 1] = p[1];
+        if (also != NULL) {
+            out_also[2 * m] = also[2 * i];
+            out_also[2 * m + 1] = also[2 * i + 1];
+        }
+        m++;
+    }
+    return m;
+}
+
+static PyObject *py_span_points(PyObject *self, PyObject *args)
+{
+    PyObject *raw_obj, *also_obj, *p0_obj, *p3_obj, *out_obj, *out_also_obj;
+    Py_ssize_t n, start, stop;
+    double cut0, cut3;
+    if (!PyArg_ParseTuple(args, "OOnnnOdOdOO", &raw_obj, &also_obj, &n, &start, &stop, &p0_obj, &cut0, &p3_obj,
+                          &cut3, &out_obj, &out_also_obj))
+        return NULL;
+    if (n <= 0 && stop > start) {
+        PyErr_SetString(PyExc_ValueError, "span_points: points of an empty loop");
+        return NULL;
+    }
+    Py_ssize_t m = stop > start ? stop - start : 0;
+    int with_also = also_obj != Py_None;
+    PyObject *objs[] = {raw_obj, p0_obj, p3_obj, out_obj, also_obj, out_also_obj};
+    Py_ssize_t sizes[] = {2 * n, 2, 2, 2 * m, 2 * n, 2 * m};
+    const char *names[] = {"raw", "p0", "p3", "out", "also", "out_also"};
+    Py_buffer v[6];
+    int count = with_also ? 6 : 4;
+    for (int b = 0; b < count; b++) {
+        if (get_doubles(objs[b], &v[b], sizes[b], b == 3 || b == 5, names[b]) < 0) {
+            release_all(v, b);
+            return NULL;
+        }
+    }
+    Py_ssize_t kept = span_points(v[0].buf, with_also ? v[4].buf : NULL, n, start, stop, v[1].buf, cut0, v[2].buf,
+                                  cut3, v[3].buf, with_also ? v[5].buf : NULL);
+    release_all(v, count);
+    return PyLong_FromSsize_t(kept);
+}
+
 static PyMethodDef methods[] = {
     {"arm", py_arm, METH_VARARGS,
      "arm(points, dist, n, near, far, limit, longest, max_residual, line) -> (count, residual): a corner's "
@@ -218,6 +276,9 @@ static PyMethodDef methods[] = {
     {"hold", py_hold, METH_VARARGS,
      "hold(raw, n, indices, m, p, q, behind, ahead) -> lam: how far corner p may move towards q keeping the "
      "pixel centres beside the points on their sides"},
+    {"span_points", py_span_points, METH_VARARGS,
+     "span_points(raw, also, n, start, stop, p0, cut0, p3, cut3, out, out_also) -> count: the loop's points "
+     "start .. stop - 1 farther than the cuts from the nodes, and the same points of also (or None)"},
     {NULL, NULL, 0, NULL},
 };
 

@@ -547,6 +547,7 @@ def _fit_boundary(
     sm = smooth_boundary(raw, corners, settings.smooth_passes)
     s, total = cumulative_length(sm)
     h = max(1.0, settings.scale)
+    cut = 0.8 if settings.tolerance >= 0.3 else 0.3  # skip points the pixel grid cut off at a corner
     # nodes: (index, position, tangent or None)
     nodes: list[tuple[int, np.ndarray, np.ndarray | None]] = []
     if len(corners):
@@ -560,15 +561,12 @@ def _fit_boundary(
         for k, i in enumerate(corners):
             nodes.append((int(i), cpos[k], None))
             j = int(corners[(k + 1) % len(corners)])
-            run = np.arange(i, j + (n if j <= i else 0) + 1) % n
-            inner = raw[run[1:-1]]
-            cut = 0.8 if settings.tolerance >= 0.3 else 0.3
-            far = (np.hypot(*(inner - cpos[k]).T) > cut) & (
-                np.hypot(*(inner - cpos[(k + 1) % len(corners)]).T) > cut
-            )
+            stop = j + (n if j <= i else 0)
             ends = cpos[k], cpos[(k + 1) % len(corners)]
-            if _line_fits(inner[far], *ends, span_tolerance(settings), settings.axis_tolerance is not None):
+            inner, _ = _span_points(raw, None, i + 1, stop, ends[0], cut, ends[1], cut)
+            if _line_fits(inner, *ends, span_tolerance(settings), settings.axis_tolerance is not None):
                 continue  # a straight run between two corners: one line, no extrema inside
+            run = np.arange(i, stop + 1) % n
             nodes += [
                 (m, extremum_position(raw, s_raw, total_raw, m, d, 2 * h), d)
                 for m, d in run_extrema(sm, s, total, run, h)
@@ -588,19 +586,28 @@ def _fit_boundary(
     starts: list[int] = []
     for k, (i, p0, d0) in enumerate(nodes):
         j, p3, d3 = nodes[(k + 1) % len(nodes)]
-        span = (
-            (np.arange(i + 1, j + (n if j <= i else 0)) % n)
-            if len(nodes) > 1
-            else np.arange(i + 1, i + n) % n
-        )
-        pts, spts = raw[span], sm[span]
-        keep = np.ones(len(pts), bool)
-        cut = 0.8 if settings.tolerance >= 0.3 else 0.3  # skip points the pixel grid cut off at a corner
-        if d0 is None and len(pts):
-            keep &= np.hypot(*(pts - p0).T) > cut
-        if d3 is None and len(pts):
-            keep &= np.hypot(*(pts - p3).T) > cut
-        new = fit_span(pts[keep], p0, p3, d0, d3, settings, d0 is not None, 0, spts[keep])
+        stop = j + (n if j <= i else 0) if len(nodes) > 1 else i + n
+        cuts = (cut if d0 is None else -1.0), (cut if d3 is None else -1.0)  # only next to a corner
+        pts, spts = _span_points(raw, sm, i + 1, stop, p0, cuts[0], p3, cuts[1])
+        new = fit_span(pts, p0, p3, d0, d3, settings, d0 is not None, 0, spts)
         pieces += new
         starts += [i] * len(new)
     return pieces, starts
+
+
+def _span_points(
+    raw: np.ndarray,
+    sm: np.ndarray | None,
+    start: int,
+    stop: int,
+    p0: np.ndarray,
+    cut0: float,
+    p3: np.ndarray,
+    cut3: float,
+) -> tuple[np.ndarray, np.ndarray | None]:
+    """The boundary points start .. stop - 1 (indices wrap) farther than cut0 from node p0 and cut3 from p3
+    (a negative cut keeps them all), and the same points of the smoothed boundary ``sm`` if given."""
+    m = max(stop - start, 0)
+    pts, spts = np.empty((m, 2)), (None if sm is None else np.empty((m, 2)))
+    kept = _corner.span_points(raw, sm, len(raw), start, stop, p0, cut0, p3, cut3, pts, spts)
+    return pts[:kept], (None if spts is None else spts[:kept])
