@@ -475,33 +475,35 @@ def _vertex_split(pts, p0, p3, d0, d3, settings, smooth_start, depth, m) -> list
     )
 
 
-def _end_tangents(piece: Piece, end: np.ndarray) -> tuple[np.ndarray | None, np.ndarray | None]:
+Unit = tuple[float, float]  # a unit vector as plain floats
+
+
+def _direction(a: list[float], b: list[float]) -> Unit | None:
+    """Unit vector from a to b, None where they (nearly) coincide (plain floats: a few per piece)."""
+    x, y = b[0] - a[0], b[1] - a[1]
+    n = math.hypot(x, y)
+    return (x / n, y / n) if n > 1e-9 else None
+
+
+def _end_tangents(piece: Piece, end: np.ndarray) -> tuple[Unit | None, Unit | None]:
     """Directions of travel at the start and the end of a piece."""
-    ctrl = [piece.start, *piece.handles, end]
-    out = None
-    for a in ctrl[1:]:
-        out = _unit(a - piece.start)
-        if out is not None:
-            break
-    back = None
-    for a in reversed(ctrl[:-1]):
-        back = _unit(end - a)
-        if back is not None:
-            break
+    ctrl = [c.tolist() for c in (piece.start, *piece.handles, end)]
+    out = next((t for a in ctrl[1:] if (t := _direction(ctrl[0], a)) is not None), None)
+    back = next((t for a in reversed(ctrl[:-1]) if (t := _direction(a, ctrl[-1])) is not None), None)
     return out, back
 
 
 def corner_turns(pieces: list[Piece]) -> list[float]:
     """Turn in degrees at the start node of every piece, from the fitted tangents either side."""
+    ends = [_end_tangents(p, pieces[(k + 1) % len(pieces)].start) for k, p in enumerate(pieces)]
     turns = []
-    for k, p in enumerate(pieces):
-        prev = pieces[k - 1]
-        _, t_in = _end_tangents(prev, p.start)
-        t_out, _ = _end_tangents(p, pieces[(k + 1) % len(pieces)].start)
+    for k in range(len(pieces)):
+        t_in, t_out = ends[k - 1][1], ends[k][0]
         if t_in is None or t_out is None:
             turns.append(0.0)
             continue
-        turns.append(float(np.degrees(np.arccos(np.clip(np.dot(t_in, t_out), -1.0, 1.0)))))
+        cos = t_in[0] * t_out[0] + t_in[1] * t_out[1]
+        turns.append(math.degrees(math.acos(min(max(cos, -1.0), 1.0))))
     return turns
 
 
