@@ -5,7 +5,8 @@ segment between two neighbouring pixel centres where the field changes sign, pla
 of the field. On a gray (anti-aliased) image that is the iso-contour at the threshold, good to about a
 tenth of a pixel; on a binary image it is the midpoint between an ink and a paper centre, the best a binary
 pixel can say.
-Diagonal (saddle) cells join the ink, as 8-connected ink does in findContours.
+Diagonal (saddle) cells join the ink, as 8-connected ink does in findContours, unless their four corners
+sum below the level.
 
 Coordinates are the image's pixel frame: x right, y down, pixel (i, j) is the square [j, j+1] x [i, i+1]
 (its centre at (j + 0.5, i + 0.5)). Orientation: ink lies on the left of the direction of travel, so outer
@@ -19,26 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-# edges of a cell: 0 top (tl-tr), 1 right (tr-br), 2 bottom (bl-br), 3 left (tl-bl)
-# case bits: tl 1, tr 2, br 4, bl 8 (bit set = ink). (from, to) pairs keep ink on the left.
-_CASES: dict[int, tuple[tuple[int, int], ...]] = {
-    1: ((3, 0),),
-    2: ((0, 1),),
-    4: ((1, 2),),
-    8: ((2, 3),),
-    14: ((0, 3),),
-    13: ((1, 0),),
-    11: ((2, 1),),
-    7: ((3, 2),),
-    3: ((3, 1),),
-    6: ((0, 2),),
-    12: ((1, 3),),
-    9: ((2, 0),),
-    # saddles: ink joined through the cell (the paper corners cut off); _SPLIT_SADDLES when it is not
-    5: ((1, 0), (3, 2)),
-    10: ((0, 3), (2, 1)),
-}
-_SPLIT_SADDLES = {5: ((3, 0), (1, 2)), 10: ((0, 1), (2, 3))}
+from core.capture import _boundary
 
 
 @dataclass(frozen=True, slots=True)
@@ -64,87 +46,19 @@ def trace_boundaries(field: np.ndarray, min_points: int = 3, area: bool = False)
     """All closed zero-level boundaries of the field (ink where field > 0), outer ones first by size.
 
     ``area`` places crossings for an anti-aliased (box-filtered) image by the ink between the two pixel
-    centres instead of by linear interpolation; the field must then be coverage - 0.5.
+    centres instead of by linear interpolation; the field must then be coverage - 0.5. The cell cases, the
+    crossings and the walk round each loop run in C (core/capture/_boundary.c).
     """
     f = np.pad(np.asarray(field, np.float32), 1, constant_values=-1.0)
-    h, w = f.shape
-    ink = (f > 0).view(np.uint8)
-    case = ink[:-1, :-1] + (ink[:-1, 1:] << 1) + (ink[1:, 1:] << 2) + (ink[1:, :-1] << 3)
-    cells = np.flatnonzero((case != 0) & (case != 15))  # the cells the boundary crosses, row-major
-    kinds = case.ravel()[cells]
-    n_h = h * w  # horizontal crossings (r, c)-(r, c+1) get id r*w + c; vertical ones n_h + r*w + c
-    src: list[np.ndarray] = []
-    dst: list[np.ndarray] = []
-    for value, pairs in _CASES.items():
-        at = cells[kinds == value]
-        if at.size == 0:
-            continue
-        rr, cc = np.divmod(at, w - 1)
-        if value in (5, 10):
-            corners = f[rr, cc] + f[rr, cc + 1] + f[rr + 1, cc] + f[rr + 1, cc + 1]
-            joined = corners >= 0
-            for keep, use in ((joined, pairs), (~joined, _SPLIT_SADDLES[value])):
-                for a, b in use:
-                    src.append(_edge_id(a, rr[keep], cc[keep], w, n_h))
-                    dst.append(_edge_id(b, rr[keep], cc[keep], w, n_h))
-            continue
-        for a, b in pairs:
-            src.append(_edge_id(a, rr, cc, w, n_h))
-            dst.append(_edge_id(b, rr, cc, w, n_h))
-    if not src:
-        return []
-    s = np.concatenate(src)
-    d = np.concatenate(dst)
-    pos = _crossing_positions(f, s, w, n_h, area)
-    # successor of each crossing, as a position in s: the crossing whose edge starts where this one ends
-    by_id = np.argsort(s, kind="stable")
-    succ = by_id[np.searchsorted(s, d, sorter=by_id)].tolist()
+    data, lengths = _boundary.loops(f, f.shape[0], f.shape[1], area)
+    pos = np.frombuffer(data, float).reshape(-1, 2)
     loops: list[Boundary] = []
-    seen = bytearray(len(s))
-    for start in range(len(s)):
-        if seen[start]:
-            continue
-        chain = []
-        e = start
-        while not seen[e]:
-            seen[e] = 1
-            chain.append(e)
-            e = succ[e]
-        if len(chain) < min_points:
-            continue
-        pts = pos[chain]
-        loops.append(Boundary(pts, polygon_area(pts) > 0))
+    for end, count in zip(np.cumsum(lengths).tolist(), lengths, strict=True):
+        if count >= min_points:
+            pts = pos[end - count : end]
+            loops.append(Boundary(pts, polygon_area(pts) > 0))
     loops.sort(key=lambda b: (b.hole, -abs(polygon_area(b.points))))
     return loops
-
-
-def _edge_id(edge: int, r: np.ndarray, c: np.ndarray, w: int, n_h: int) -> np.ndarray:
-    if edge == 0:
-        return r * w + c
-    if edge == 2:
-        return (r + 1) * w + c
-    if edge == 3:
-        return n_h + r * w + c
-    return n_h + r * w + c + 1
-
-
-def _crossing_positions(f: np.ndarray, ids: np.ndarray, w: int, n_h: int, area: bool) -> np.ndarray:
-    """Sub-pixel position of each crossing: linear interpolation of the field between the two centres."""
-    vertical = ids >= n_h
-    k = np.where(vertical, ids - n_h, ids)
-    r, c = k // w, k % w
-    r2 = np.where(vertical, r + 1, r)
-    c2 = np.where(vertical, c, c + 1)
-    fa, fb = f[r, c], f[r2, c2]
-    # area: a box-filtered (anti-aliased) step edge. The ink between the two centres, ca + cb with c = f + 0.5
-    # around the 0.5 level, puts the edge 0.5 - (fa + fb) from a paper centre exactly, where linear
-    # interpolation of the coverage is off by up to a fifth of a pixel.
-    sum_ab = fa + fb
-    t = np.clip(np.where(fa > 0, 0.5 + sum_ab, 0.5 - sum_ab), 0.0, 1.0) if area else fa / (fa - fb)
-    # padded index -> image pixel frame: padded centre (r, c) is image centre (c - 0.5, r - 0.5)
-    x = c - 0.5 + t * (c2 - c)
-    y = r - 0.5 + t * (r2 - r)
-    return np.column_stack([x, y]).astype(float)
 
 
 def notches(points: np.ndarray, reach: float = 2.0) -> np.ndarray:
