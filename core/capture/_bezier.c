@@ -1,27 +1,11 @@
 /* Inner loops of the cubic fitter (core.capture.bezier_fit), in C: the pipeline calls them tens of times per
  * glyph on tens of points, where numpy's per-call overhead is most of the cost.
  *
- * Arrays come in through the buffer protocol as C-contiguous float64 (the Python side makes sure of that);
- * results go into buffers the caller allocated, so the module needs no numpy headers.
+ * Arrays come in and go out through the buffer protocol (_buffers.h).
  */
-#define PY_SSIZE_T_CLEAN
-#include <Python.h>
+#include "_buffers.h"
 #include <math.h>
 #include <stdlib.h>
-#include <string.h>
-
-/* A read-only (or writable) float64 buffer of at least n doubles. */
-static int get_doubles(PyObject *obj, Py_buffer *view, Py_ssize_t n, int writable, const char *what)
-{
-    if (PyObject_GetBuffer(obj, view, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT | (writable ? PyBUF_WRITABLE : 0)) < 0)
-        return -1;
-    if (view->format == NULL || strcmp(view->format, "d") != 0 || view->len < n * (Py_ssize_t)sizeof(double)) {
-        PyBuffer_Release(view);
-        PyErr_Format(PyExc_ValueError, "%s: expected at least %zd contiguous float64 values", what, n);
-        return -1;
-    }
-    return 0;
-}
 
 /* distances(poly, m, points, n, out): distance of each of n points (x, y pairs) to the open polyline of m
  * vertices. */
