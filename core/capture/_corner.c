@@ -3,6 +3,7 @@
  *
  * Arrays come in through the buffer protocol (_buffers.h); results go into buffers the caller allocated.
  */
+#include "_arclength.h"
 #include "_buffers.h"
 #include "_small_fits.h"
 
@@ -106,20 +107,13 @@ static PyObject *py_tls_residual(PyObject *self, PyObject *args)
 
 static inline double sign(double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : x); } /* numpy's: NaN stays NaN */
 
-/* x mod 1 as numpy has it (the result in [0, 1)). */
-static inline double mod1(double x)
-{
-    double r = fmod(x, 1.0);
-    return (r != 0 && r < 0) ? r + 1.0 : r;
-}
-
 /* The ink and the paper pixel centre either side of boundary point i of the n in raw (binary crossings: half a
  * pixel along the crossing axis, the one between horizontal neighbours on a row of centres, y = k + 1/2; ink
  * lies on the left of travel, as core.capture.boundary orients it). */
 static void centres_beside(const double *raw, Py_ssize_t n, Py_ssize_t i, double *ink, double *paper)
 {
     const double *p = raw + 2 * i, *next = raw + 2 * ((i + 1) % n), *prev = raw + 2 * ((i + n - 1) % n);
-    int row = fabs(mod1(p[1]) - 0.5) < 1e-6;
+    int row = fabs(loop_mod(p[1], 1.0) - 0.5) < 1e-6;
     double hx = row ? 0.5 : 0.0, hy = row ? 0.0 : 0.5;
     /* the axis component of the left of travel on screen (y down), (travel_y, -travel_x) */
     double side = sign(row ? next[1] - prev[1] : -(next[0] - prev[0]));
@@ -267,6 +261,135 @@ static PyObject *py_span_points(PyObject *self, PyObject *args)
     return PyLong_FromSsize_t(kept);
 }
 
+/* One extremum candidate of a run: where along it (arc length), at which of its points, the tangent there. */
+typedef struct {
+    double at;
+    Py_ssize_t m;
+    double dx, dy;
+} Extremum;
+
+/* Points of a run (indices `run` into the smoothed loop sm of n points, in order) with a horizontal or vertical
+ * tangent: the derivative over +-h (from the points at arc length s +- h) changes sign along one axis, under
+ * ~1.5 deg off the axis counting as on it. Sign changes that come in close pairs (closer than 2h) are noise
+ * and cancel; an odd cluster gives one extremum at its middle, at least h from either end of the run and h
+ * from the one before. Fills found (capacity 2 * len) in order along the run; returns how many. */
+static Py_ssize_t run_extrema(const double *sm, const double *s, Py_ssize_t n, double total, const int64_t *run,
+                              Py_ssize_t len, double h, double *work, Extremum *found)
+{
+    double *der = work, *arc = work + 2 * len, *pos = work + 3 * len;
+    for (Py_ssize_t k = 0; k < len; k++) {
+        double lo[2], hi[2];
+        loop_point_at(sm, s, n, total, s[run[k]] - h, lo);
+        loop_point_at(sm, s, n, total, s[run[k]] + h, hi);
+        der[2 * k] = hi[0] - lo[0];
+        der[2 * k + 1] = hi[1] - lo[1];
+    }
+    /* arc length along the run; a run round the whole loop (one corner, or none) ends at total, not 0 */
+    arc[0] = 0.0;
+    for (Py_ssize_t k = 1; k < len; k++)
+        arc[k] = arc[k - 1] + loop_mod(s[run[k]] - s[run[k - 1]], total);
+    double length = arc[len - 1];
+    Py_ssize_t count = 0;
+    for (int axis = 0; axis < 2; axis++) {
+        /* sign changes between successive points of nonzero sign, at the middle of the pair */
+        Py_ssize_t flips = 0, last = -1;
+        double last_sign = 0.0;
+        for (Py_ssize_t k = 0; k < len; k++) {
+            double v = der[2 * k + axis];
+            double sg = sign(fabs(v) < 0.05 * h ? 0.0 : v);
+            if (sg == 0)
+                continue;
+            if (last >= 0 && sg != last_sign)
+                pos[flips++] = 0.5 * (arc[k] + arc[last]);
+            last = k;
+            last_sign = sg;
+        }
+        int other = 1 - axis;
+        for (Py_ssize_t k = 0; k < flips;) {
+            Py_ssize_t j = k;
+            while (j + 1 < flips && pos[j + 1] - pos[j] < 2 * h)
+                j++;
+            if ((j - k) % 2 == 0) {
+                double at = 0.5 * (pos[k] + pos[j]);
+                if (h < at && at < length - h) {
+                    Py_ssize_t m = 0;
+                    double best = INFINITY;
+                    for (Py_ssize_t i = 0; i < len; i++) {
+                        double d = fabs(arc[i] - at);
+                        if (d < best) {
+                            best = d;
+                            m = i;
+                        }
+                    }
+                    double t = sign(der[2 * m + other]);
+                    Extremum e = {at, m, 0.0, 0.0};
+                    (other == 0 ? &e.dx : &e.dy)[0] = t != 0 ? t : 1.0;
+                    /* in order of at, after any equal one (a stable sort) */
+                    Py_ssize_t i = count++;
+                    while (i > 0 && found[i - 1].at > at) {
+                        found[i] = found[i - 1];
+                        i--;
+                    }
+                    found[i] = e;
+                }
+            }
+            k = j + 1;
+        }
+    }
+    Py_ssize_t kept = 0;
+    double last_at = -INFINITY;
+    for (Py_ssize_t k = 0; k < count; k++) {
+        if (found[k].at - last_at >= h) {
+            found[kept++] = found[k];
+            last_at = found[k].at;
+        }
+    }
+    return kept;
+}
+
+static PyObject *py_run_extrema(PyObject *self, PyObject *args)
+{
+    PyObject *sm_obj, *s_obj, *run_obj;
+    Py_ssize_t n, len;
+    double total, h;
+    if (!PyArg_ParseTuple(args, "OOndOnd", &sm_obj, &s_obj, &n, &total, &run_obj, &len, &h))
+        return NULL;
+    if (len < 1 || n < 1)
+        return PyList_New(0);
+    Py_buffer v[3];
+    if (get_doubles(sm_obj, &v[0], 2 * n, 0, "sm") < 0)
+        return NULL;
+    if (get_doubles(s_obj, &v[1], n, 0, "s") < 0) {
+        release_all(v, 1);
+        return NULL;
+    }
+    if (get_indices(run_obj, &v[2], len, n, "run") < 0) {
+        release_all(v, 2);
+        return NULL;
+    }
+    double *work = PyMem_Malloc(4 * len * sizeof(double));
+    Extremum *found = PyMem_Malloc(2 * len * sizeof(Extremum));
+    PyObject *out = NULL;
+    if (work == NULL || found == NULL) {
+        PyErr_NoMemory();
+    } else {
+        const int64_t *run = v[2].buf;
+        Py_ssize_t count = run_extrema(v[0].buf, v[1].buf, n, total, run, len, h, work, found);
+        out = PyList_New(count);
+        for (Py_ssize_t k = 0; out != NULL && k < count; k++) {
+            PyObject *item = Py_BuildValue("(Ldd)", (long long)run[found[k].m], found[k].dx, found[k].dy);
+            if (item == NULL)
+                Py_CLEAR(out);
+            else
+                PyList_SET_ITEM(out, k, item);
+        }
+    }
+    PyMem_Free(work);
+    PyMem_Free(found);
+    release_all(v, 3);
+    return out;
+}
+
 static PyMethodDef methods[] = {
     {"arm", py_arm, METH_VARARGS,
      "arm(points, dist, n, near, far, limit, longest, max_residual, line) -> (count, residual): a corner's "
@@ -279,6 +402,9 @@ static PyMethodDef methods[] = {
     {"span_points", py_span_points, METH_VARARGS,
      "span_points(raw, also, n, start, stop, p0, cut0, p3, cut3, out, out_also) -> count: the loop's points "
      "start .. stop - 1 farther than the cuts from the nodes, and the same points of also (or None)"},
+    {"run_extrema", py_run_extrema, METH_VARARGS,
+     "run_extrema(sm, s, n, total, run, len, h) -> [(index, tx, ty)]: the run's points with an axis-aligned "
+     "tangent, and that tangent"},
     {NULL, NULL, 0, NULL},
 };
 

@@ -296,49 +296,15 @@ def run_extrema(
 ) -> list[tuple[int, np.ndarray]]:
     """Points of a run (indices into sm, in order) with a horizontal or vertical tangent, and that tangent.
 
-    Sign changes of the smoothed derivative that come in close pairs are noise and cancel; an odd cluster
-    gives one extremum at its middle.
+    The tangent is the smoothed boundary's chord over arc length +-h; under ~1.5 deg off an axis counts as
+    on it. Sign changes of its component across an axis that come in close pairs (closer than 2h) are noise
+    and cancel; an odd cluster gives one extremum at its middle, at least h from the run's ends and from
+    the one before (_corner.run_extrema).
     """
     if len(run) < 5:
         return []
-    q = points_at(sm, s, total, np.concatenate([s[run] - h, s[run] + h]))
-    der = q[len(run) :] - q[: len(run)]
-    found: list[tuple[float, int, np.ndarray]] = []
-    # arc length along the run; a run round the whole loop (one corner, or none) ends at ``total``, not 0
-    arc = np.concatenate([[0.0], np.cumsum(np.mod(np.diff(s[run]), total))])
-    length = arc[-1]
-    for axis in (0, 1):
-        v = der[:, axis]
-        sign = np.sign(np.where(np.abs(v) < 0.05 * h, 0.0, v))  # under ~1.5 deg off the axis counts as on it
-        nz = np.flatnonzero(sign)
-        if len(nz) < 2:
-            continue
-        flips = nz[1:][sign[nz[1:]] != sign[nz[:-1]]]
-        prev = nz[:-1][sign[nz[1:]] != sign[nz[:-1]]]
-        pos = (0.5 * (arc[flips] + arc[prev])).tolist()
-        # clusters of flips closer than 2h
-        k = 0
-        while k < len(pos):
-            j = k
-            while j + 1 < len(pos) and pos[j + 1] - pos[j] < 2 * h:
-                j += 1
-            if (j - k) % 2 == 0:
-                at = 0.5 * (pos[k] + pos[j])
-                if h < at < length - h:
-                    m = int(np.argmin(np.abs(arc - at)))
-                    direction = np.zeros(2)
-                    other = 1 - axis
-                    direction[other] = np.sign(der[m, other]) or 1.0
-                    found.append((at, m, direction))
-            k = j + 1
-    found.sort(key=lambda f: f[0])
-    out: list[tuple[int, np.ndarray]] = []
-    last = -np.inf
-    for at, m, direction in found:
-        if at - last >= h:
-            out.append((int(run[m]), direction))
-            last = at
-    return out
+    found = _corner.run_extrema(sm, s, len(sm), total, run, len(run), h)
+    return [(i, np.array([tx, ty])) for i, tx, ty in found]
 
 
 def extremum_position(raw: np.ndarray, s: np.ndarray, total: float, i: int, tangent: np.ndarray, w: float):
