@@ -74,4 +74,47 @@ static inline void loop_point_at(const double *pts, const double *s, Py_ssize_t 
 #undef FP
 }
 
+/* The first index k of the ascending s[0..n-1] with s[k] >= v (right: s[k] > v), as np.searchsorted. */
+static inline Py_ssize_t loop_search(const double *s, Py_ssize_t n, double v, int right)
+{
+    Py_ssize_t lo = 0, hi = n;
+    while (lo < hi) {
+        Py_ssize_t mid = lo + ((hi - lo) >> 1);
+        if (right ? s[mid] <= v : s[mid] < v)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+/* Indices (ascending) of a closed loop's points within about `reach` of point i along it, into out (room for
+ * n); returns how many: every point within reach and perhaps a few just beyond, found by bisection instead of
+ * measuring the whole loop (core.capture.arclength.indices_near). */
+static inline Py_ssize_t loop_window(const double *s, Py_ssize_t n, double total, Py_ssize_t i, double reach,
+                                     Py_ssize_t *out)
+{
+    double lo_s = s[i] - reach - 1.0, hi_s = s[i] + reach + 1.0;
+    Py_ssize_t m = 0;
+    if (hi_s - lo_s >= total) {
+        for (Py_ssize_t k = 0; k < n; k++)
+            out[m++] = k;
+        return m;
+    }
+    Py_ssize_t lo = loop_search(s, n, lo_s, 0), hi = loop_search(s, n, hi_s, 0);
+    Py_ssize_t head = hi_s > total ? loop_search(s, n, hi_s - total, 1) : 0; /* wrapped past the end */
+    Py_ssize_t tail = lo_s < 0 ? loop_search(s, n, lo_s + total, 0) : n;  /* wrapped before the start */
+    /* the three ranges are disjoint and in order; kept so even where s or total is not finite */
+    lo = lo > head ? lo : head;
+    hi = hi > lo ? hi : lo;
+    tail = tail > hi ? tail : hi;
+    for (Py_ssize_t k = 0; k < head; k++)
+        out[m++] = k;
+    for (Py_ssize_t k = lo; k < hi; k++)
+        out[m++] = k;
+    for (Py_ssize_t k = tail; k < n; k++)
+        out[m++] = k;
+    return m;
+}
+
 #endif

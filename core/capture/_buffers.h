@@ -21,10 +21,10 @@ static inline int get_doubles(PyObject *obj, Py_buffer *view, Py_ssize_t n, int 
     return 0;
 }
 
-/* A read-only buffer of at least n int64 indices, each in [0, bound). */
-static inline int get_indices(PyObject *obj, Py_buffer *view, Py_ssize_t n, Py_ssize_t bound, const char *what)
+/* A read-only (or writable) int64 buffer of at least n values. */
+static inline int get_int64s(PyObject *obj, Py_buffer *view, Py_ssize_t n, int writable, const char *what)
 {
-    if (PyObject_GetBuffer(obj, view, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0)
+    if (PyObject_GetBuffer(obj, view, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT | (writable ? PyBUF_WRITABLE : 0)) < 0)
         return -1;
     const char *f = view->format;
     int int64 = f != NULL && view->itemsize == 8 && (strcmp(f, "l") == 0 || strcmp(f, "q") == 0);
@@ -33,6 +33,14 @@ static inline int get_indices(PyObject *obj, Py_buffer *view, Py_ssize_t n, Py_s
         PyErr_Format(PyExc_ValueError, "%s: expected at least %zd contiguous int64 values", what, n);
         return -1;
     }
+    return 0;
+}
+
+/* A read-only buffer of at least n int64 indices, each in [0, bound). */
+static inline int get_indices(PyObject *obj, Py_buffer *view, Py_ssize_t n, Py_ssize_t bound, const char *what)
+{
+    if (get_int64s(obj, view, n, 0, what) < 0)
+        return -1;
     const int64_t *idx = view->buf;
     for (Py_ssize_t k = 0; k < n; k++) {
         if (idx[k] < 0 || idx[k] >= bound) {

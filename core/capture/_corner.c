@@ -59,36 +59,83 @@ static Py_ssize_t straight_arm(const double *pts, const double *dist, Py_ssize_t
     return m;
 }
 
-static PyObject *py_arm(PyObject *self, PyObject *args)
+/* Both straight arms of corner i of the closed loop raw (n points, arc length s at each, total): the points
+ * within `longest` along the loop either way (loop_window) are the candidates, each arm limited by the room to
+ * the neighbouring corner (room_behind, room_ahead: an arm stops short of it, so the two corners of a serif or a
+ * bar end each get their own edge, not the turn beyond it). Fills lines (the arm ahead's line, then behind's,
+ * each centroid x, y, direction x, y), residuals (how far each arm's points lie from its line at most) and
+ * close with the indices of the points within `far` of the corner either way (ascending); returns how many
+ * points each arm has (a line needs two) and how many are close. */
+typedef struct {
+    Py_ssize_t ahead, behind, close;
+} ArmCounts;
+
+static ArmCounts corner_arms(const double *raw, const double *s, Py_ssize_t n, double total, Py_ssize_t i,
+                             double near, double far, double longest, double room_behind, double room_ahead,
+                             double max_residual, Py_ssize_t *work, double *fwork, double *lines,
+                             double *residuals, int64_t *close)
 {
-    PyObject *pts_obj, *dist_obj, *line_obj;
-    Py_ssize_t n;
-    double near, far, limit, longest, max_residual;
-    if (!PyArg_ParseTuple(args, "OOndddddO", &pts_obj, &dist_obj, &n, &near, &far, &limit, &longest,
-                          &max_residual, &line_obj))
+    Py_ssize_t *window = work, *sel = work + n, *longer = work + 2 * n;
+    double *pts = fwork, *ahead = fwork + 2 * n, *behind = fwork + 3 * n;
+    Py_ssize_t m = loop_window(s, n, total, i, longest, window);
+    ArmCounts c = {0, 0, 0};
+    for (Py_ssize_t k = 0; k < m; k++) {
+        Py_ssize_t w = window[k];
+        double d = s[w] - s[i];
+        pts[2 * k] = raw[2 * w];
+        pts[2 * k + 1] = raw[2 * w + 1];
+        ahead[k] = loop_mod(d, total);
+        behind[k] = loop_mod(-d, total);
+        if (ahead[k] < far || behind[k] < far)
+            close[c.close++] = w;
+    }
+    c.ahead = straight_arm(pts, ahead, m, near, far, room_ahead, longest, max_residual, sel, longer, lines,
+                           &residuals[0]);
+    c.behind = straight_arm(pts, behind, m, near, far, room_behind, longest, max_residual, sel, longer, lines + 4,
+                            &residuals[1]);
+    return c;
+}
+
+static PyObject *py_corner_arms(PyObject *self, PyObject *args)
+{
+    PyObject *raw_obj, *s_obj, *lines_obj, *res_obj, *close_obj;
+    Py_ssize_t n, i;
+    double total, near, far, longest, room_behind, room_ahead, max_residual;
+    if (!PyArg_ParseTuple(args, "OOndnddddddOOO", &raw_obj, &s_obj, &n, &total, &i, &near, &far, &longest,
+                          &room_behind, &room_ahead, &max_residual, &lines_obj, &res_obj, &close_obj))
         return NULL;
-    Py_buffer v[3];
-    if (get_doubles(pts_obj, &v[0], 2 * n, 0, "points") < 0)
-        return NULL;
-    if (get_doubles(dist_obj, &v[1], n, 0, "dist") < 0) {
-        release_all(v, 1);
+    if (i < 0 || i >= n) {
+        PyErr_Format(PyExc_ValueError, "corner_arms: corner %zd outside [0, %zd)", i, n);
         return NULL;
     }
-    if (get_doubles(line_obj, &v[2], 4, 1, "line") < 0) {
-        release_all(v, 2);
+    PyObject *objs[] = {raw_obj, s_obj, lines_obj, res_obj};
+    Py_ssize_t sizes[] = {2 * n, n, 8, 2};
+    const char *names[] = {"raw", "s", "lines", "residuals"};
+    Py_buffer v[5];
+    for (int b = 0; b < 4; b++) {
+        if (get_doubles(objs[b], &v[b], sizes[b], b >= 2, names[b]) < 0) {
+            release_all(v, b);
+            return NULL;
+        }
+    }
+    if (get_int64s(close_obj, &v[4], n, 1, "close") < 0) {
+        release_all(v, 4);
         return NULL;
     }
-    Py_ssize_t *sel = PyMem_Malloc(2 * (n + 1) * sizeof(Py_ssize_t));
-    if (sel == NULL) {
-        release_all(v, 3);
-        return PyErr_NoMemory();
+    Py_ssize_t *work = PyMem_Malloc((3 * n + 1) * sizeof(Py_ssize_t));
+    double *fwork = PyMem_Malloc((4 * n + 1) * sizeof(double));
+    PyObject *out = NULL;
+    if (work == NULL || fwork == NULL) {
+        PyErr_NoMemory();
+    } else {
+        ArmCounts c = corner_arms(v[0].buf, v[1].buf, n, total, i, near, far, longest, room_behind, room_ahead,
+                                  max_residual, work, fwork, v[2].buf, v[3].buf, v[4].buf);
+        out = Py_BuildValue("nnn", c.ahead, c.behind, c.close);
     }
-    double residual;
-    Py_ssize_t m = straight_arm(v[0].buf, v[1].buf, n, near, far, limit, longest, max_residual, sel, sel + n + 1,
-                                v[2].buf, &residual);
-    PyMem_Free(sel);
-    release_all(v, 3);
-    return Py_BuildValue("nd", m, residual);
+    PyMem_Free(work);
+    PyMem_Free(fwork);
+    release_all(v, 5);
+    return out;
 }
 
 static PyObject *py_tls_residual(PyObject *self, PyObject *args)
@@ -391,9 +438,9 @@ static PyObject *py_run_extrema(PyObject *self, PyObject *args)
 }
 
 static PyMethodDef methods[] = {
-    {"arm", py_arm, METH_VARARGS,
-     "arm(points, dist, n, near, far, limit, longest, max_residual, line) -> (count, residual): a corner's "
-     "straight arm, its line into line (centroid, direction) when count >= 2"},
+    {"corner_arms", py_corner_arms, METH_VARARGS,
+     "corner_arms(raw, s, n, total, i, near, far, longest, room_behind, room_ahead, max_residual, lines, "
+     "residuals, close) -> (ahead, behind, close): the straight arms of corner i"},
     {"tls_residual", py_tls_residual, METH_VARARGS,
      "tls_residual(points, n): largest distance of the points from their total least-squares line"},
     {"hold", py_hold, METH_VARARGS,

@@ -138,38 +138,36 @@ def corner_meet(
     near = 0.8 if settings.tolerance >= 0.3 else 0.4
     far = max(2.0 * settings.scale, near + 2.0)
     longest = min(ARM_REACH * far, 0.5 * total)  # how far a straight arm may reach on
-    window = indices_near(s, total, i, longest)  # the arms lie within that of the corner
-    d = s[window] - s[i]
-    ahead = np.mod(d, total)
-    behind = np.mod(-d, total)
-
-    near_pts = raw[window]
-
-    def arm(dist: np.ndarray, limit: float) -> tuple[tuple[np.ndarray, np.ndarray] | None, float]:
-        # its line (None for fewer than two points) and how far its points stray from it (_corner.arm)
-        line = np.empty(4)
-        count, residual = _corner.arm(near_pts, dist, len(dist), near, far, limit, longest, reach_fit, line)
-        return ((line[:2], line[2:]) if count >= 2 else None), residual
-
-    reach_fit = 0.75 * settings.tolerance  # a straight arm reaches on while a line fits it this well
-    (la, ra), (lb, rb) = arm(ahead, room[1]), arm(behind, room[0])
-    if la is None or lb is None:
+    # each arm skips the points the pixel grid cut off next to the corner (``near``; half that where a short
+    # edge leaves fewer than three) and reaches ``far``, then on in steps while a line still fits it within
+    # 0.75 tolerance: a longer run of pixel steps gives its direction far better than the few steps next to
+    # the corner (_corner.corner_arms)
+    lines, strays, close = np.empty(8), np.empty(2), np.empty(len(raw), np.int64)
+    reach_fit = 0.75 * settings.tolerance
+    counts = _corner.corner_arms(
+        raw, s, len(raw), total, i, near, far, longest, *room, reach_fit, lines, strays, close
+    )
+    if counts[0] < 2 or counts[1] < 2:  # too few points for a line
         return CornerMeet(i, room, None)
+    la, lb = (lines[:2], lines[2:4]), (lines[4:6], lines[6:])
+    close = close[: counts[2]]  # the points within ``far`` of the corner either way
     q = _intersect(la[0], la[1], lb[0], lb[1])
     u, v = p - lb[0], la[0] - p
     concave = u[0] * v[1] - u[1] * v[0] > 0  # a right turn on screen (y down): away from the ink on the left
     if concave and far <= CROTCH_ARM:
+        d = s[close] - s[i]
+        ahead, behind, pts = np.mod(d, total), np.mod(-d, total), raw[close]
         sa = (ahead > 0) & (ahead < min(far, room[1]))
         sb = (behind > 0) & (behind < min(far, room[0]))
-        curves = near_pts[sa][np.argsort(ahead[sa])], near_pts[sb][np.argsort(-behind[sb])]
-        crotch = _crotch_meet(p, (ra, rb), (la, lb), curves, settings)
+        curves = pts[sa][np.argsort(ahead[sa])], pts[sb][np.argsort(-behind[sb])]
+        crotch = _crotch_meet(p, (strays[0], strays[1]), (la, lb), curves, settings)
         if crotch is not None:
             q, end, side = crotch
             la, lb = ((end, la[1]), lb) if side == 0 else (la, (end, lb[1]))
     limit = max(grid_cut(settings), WEDGE_MOVE if concave else 0.0)
     if q is None or np.hypot(*(q - p)) > limit:
         return CornerMeet(i, room, None)
-    return CornerMeet(i, room, q, lb[0], la[0], window[(ahead < far) | (behind < far)])
+    return CornerMeet(i, room, q, lb[0], la[0], close)
 
 
 def _crotch_meet(
