@@ -154,13 +154,16 @@ static PyObject *py_tls_residual(PyObject *self, PyObject *args)
 
 static inline double sign(double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : x); } /* numpy's: NaN stays NaN */
 
+/* Does a boundary point at height y lie between horizontal neighbours, on a row of centres (y = k + 1/2)? */
+static inline int on_row(double y) { return fabs(loop_mod(y, 1.0) - 0.5) < 1e-6; }
+
 /* The ink and the paper pixel centre either side of boundary point i of the n in raw (binary crossings: half a
  * pixel along the crossing axis, the one between horizontal neighbours on a row of centres, y = k + 1/2; ink
  * lies on the left of travel, as core.capture.boundary orients it). */
 static void centres_beside(const double *raw, Py_ssize_t n, Py_ssize_t i, double *ink, double *paper)
 {
     const double *p = raw + 2 * i, *next = raw + 2 * ((i + 1) % n), *prev = raw + 2 * ((i + n - 1) % n);
-    int row = fabs(loop_mod(p[1], 1.0) - 0.5) < 1e-6;
+    int row = on_row(p[1]);
     double hx = row ? 0.5 : 0.0, hy = row ? 0.0 : 0.5;
     /* the axis component of the left of travel on screen (y down), (travel_y, -travel_x) */
     double side = sign(row ? next[1] - prev[1] : -(next[0] - prev[0]));
@@ -437,6 +440,79 @@ static PyObject *py_run_extrema(PyObject *self, PyObject *args)
     return out;
 }
 
+/* What turns a distance from a chord of unit direction (ax, ay) into one along the crossing axis of a point at
+ * height y: the chord normal's component along that axis, (1, 0) on a row of centres, else (0, 1), floored. */
+static inline double axis_divisor(double y, double ax, double ay, double floor)
+{
+    double c = on_row(y) ? fabs(ay) : fabs(ax);
+    return (c > floor || isnan(c)) ? c : floor; /* np.maximum */
+}
+
+/* The largest offset of the points from the line through p0 along unit d; with `axis` (a unit chord
+ * direction) each along its point's crossing axis instead (axis_divisor). */
+static double chord_offset(const double *pts, Py_ssize_t n, const double *p0, const double *d, const double *axis,
+                           double floor)
+{
+    double worst = 0.0;
+    for (Py_ssize_t k = 0; k < n; k++) {
+        double wx = pts[2 * k] - p0[0], wy = pts[2 * k + 1] - p0[1];
+        double off = fabs(wx * d[1] - wy * d[0]);
+        if (axis != NULL)
+            off = off / axis_divisor(pts[2 * k + 1], axis[0], axis[1], floor);
+        worst = small_max(worst, off);
+    }
+    return worst;
+}
+
+static PyObject *py_chord_offset(PyObject *self, PyObject *args)
+{
+    PyObject *pts_obj, *p0_obj, *d_obj, *axis_obj;
+    Py_ssize_t n;
+    double floor;
+    if (!PyArg_ParseTuple(args, "OnOOOd", &pts_obj, &n, &p0_obj, &d_obj, &axis_obj, &floor))
+        return NULL;
+    int along = axis_obj != Py_None;
+    PyObject *objs[] = {pts_obj, p0_obj, d_obj, axis_obj};
+    Py_ssize_t sizes[] = {2 * n, 2, 2, 2};
+    const char *names[] = {"points", "p0", "d", "axis"};
+    Py_buffer v[4];
+    int count = along ? 4 : 3;
+    for (int b = 0; b < count; b++) {
+        if (get_doubles(objs[b], &v[b], sizes[b], 0, names[b]) < 0) {
+            release_all(v, b);
+            return NULL;
+        }
+    }
+    double worst = chord_offset(v[0].buf, n, v[1].buf, v[2].buf, along ? v[3].buf : NULL, floor);
+    release_all(v, count);
+    return PyFloat_FromDouble(worst);
+}
+
+static PyObject *py_axis_divisors(PyObject *self, PyObject *args)
+{
+    PyObject *pts_obj, *axis_obj, *out_obj;
+    Py_ssize_t n;
+    double floor;
+    if (!PyArg_ParseTuple(args, "OnOdO", &pts_obj, &n, &axis_obj, &floor, &out_obj))
+        return NULL;
+    PyObject *objs[] = {pts_obj, axis_obj, out_obj};
+    Py_ssize_t sizes[] = {2 * n, 2, n};
+    const char *names[] = {"points", "axis", "out"};
+    Py_buffer v[3];
+    for (int b = 0; b < 3; b++) {
+        if (get_doubles(objs[b], &v[b], sizes[b], b == 2, names[b]) < 0) {
+            release_all(v, b);
+            return NULL;
+        }
+    }
+    const double *pts = v[0].buf, *axis = v[1].buf;
+    double *out = v[2].buf;
+    for (Py_ssize_t k = 0; k < n; k++)
+        out[k] = axis_divisor(pts[2 * k + 1], axis[0], axis[1], floor);
+    release_all(v, 3);
+    Py_RETURN_NONE;
+}
+
 static PyMethodDef methods[] = {
     {"corner_arms", py_corner_arms, METH_VARARGS,
      "corner_arms(raw, s, n, total, i, near, far, longest, room_behind, room_ahead, max_residual, lines, "
@@ -452,6 +528,12 @@ static PyMethodDef methods[] = {
     {"run_extrema", py_run_extrema, METH_VARARGS,
      "run_extrema(sm, s, n, total, run, len, h) -> [(index, tx, ty)]: the run's points with an axis-aligned "
      "tangent, and that tangent"},
+    {"chord_offset", py_chord_offset, METH_VARARGS,
+     "chord_offset(points, n, p0, d, axis, floor) -> float: the points' largest offset from the line p0 + t d, "
+     "along their crossing axes if axis (a unit chord direction) is given"},
+    {"axis_divisors", py_axis_divisors, METH_VARARGS,
+     "axis_divisors(points, n, axis, floor, out): per point, what turns a distance from the chord into one "
+     "along its crossing axis"},
     {NULL, NULL, 0, NULL},
 };
 

@@ -335,11 +335,8 @@ def _line_fits(pts: np.ndarray, p0: np.ndarray, p3: np.ndarray, tol: float, alon
     d = _unit(p3 - p0)
     if d is None:  # a closed loop from a node back to itself is never a line
         return False
-    w = pts - p0
-    off = np.abs(w[:, 0] * d[1] - w[:, 1] * d[0])
-    if along_axes:
-        off = off / _axis_divisor(pts, d)
-    return float(np.maximum.reduce(off)) <= tol
+    axis = _unit(d) if along_axes else None  # as _axis_divisor has it
+    return _corner.chord_offset(pts, len(pts), p0, d, axis, AXIS_FLOOR) <= tol
 
 
 def fit_span(
@@ -416,8 +413,11 @@ def _axis_divisor(pts: np.ndarray, chord: np.ndarray) -> np.ndarray:
     d = _unit(chord)
     if d is None:
         return np.ones(len(pts))
-    # the chord normal (-d[1], d[0]) along each point's axis: (1, 0) on a row of centres, else (0, 1)
-    return np.maximum(np.where(_on_rows(pts), abs(d[1]), abs(d[0])), AXIS_FLOOR)
+    # the chord normal (-d[1], d[0]) along each point's axis: (1, 0) on a row of centres, else (0, 1); at
+    # least AXIS_FLOOR (_corner.axis_divisors)
+    out = np.empty(len(pts))
+    _corner.axis_divisors(pts, len(pts), d, AXIS_FLOOR, out)
+    return out
 
 
 def span_tolerance(settings: FitSettings) -> float:
