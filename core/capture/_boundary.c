@@ -1,13 +1,13 @@
 /* Marching squares for stage 3 (core.capture.boundary), in C: the cell cases, the crossings' sub-pixel
  * positions and the walk that chains them into closed loops. A glyph's boundary has hundreds of crossings; in
- * numpy the walk was a Python loop over them.
+ * numpy the walk was a Python loop over them. Also the notch count that tells a twice-quantised binary edge.
  *
  * The field comes padded by one cell of paper (-1) as a C-contiguous float32 buffer; the arithmetic of a
  * crossing's position is float32, as numpy did it on the float32 field. */
-#define PY_SSIZE_T_CLEAN
-#include <Python.h>
+#include "_buffers.h"
+#include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
-#include <string.h>
 
 /* Cell edges: 0 top (tl-tr), 1 right (tr-br), 2 bottom (bl-br), 3 left (tl-bl). Case bits: tl 1, tr 2, br 4,
  * bl 8 (set = ink). Each case's (from, to) edge pairs keep the ink on the left. The order of the cases, and
@@ -180,10 +180,94 @@ done:
     return result;
 }
 
+/* notches(points, n, reach, out) -> count: indices of a closed boundary's one-pixel notches and bumps (see
+ * boundary.notches): the steps where the direction of travel along x (then along y) reverses, kept where the
+ * next reversal along that axis is less than reach further round the loop. out holds 2 n int64. */
+static PyObject *py_notches(PyObject *self, PyObject *args)
+{
+    PyObject *pts_obj, *out_obj;
+    Py_ssize_t n;
+    double reach;
+    if (!PyArg_ParseTuple(args, "OndO", &pts_obj, &n, &reach, &out_obj))
+        return NULL;
+    Py_buffer pv, ov;
+    if (get_doubles(pts_obj, &pv, 2 * n, 0, "points") < 0)
+        return NULL;
+    if (PyObject_GetBuffer(out_obj, &ov, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT | PyBUF_WRITABLE) < 0) {
+        PyBuffer_Release(&pv);
+        return NULL;
+    }
+    if (ov.itemsize != 8 || ov.len < 2 * n * 8) {
+        PyBuffer_Release(&pv);
+        PyBuffer_Release(&ov);
+        PyErr_SetString(PyExc_ValueError, "notches: out must hold 2 n int64 values");
+        return NULL;
+    }
+    const double *p = pv.buf;
+    int64_t *out = ov.buf;
+    Py_ssize_t count = 0;
+    double *at = PyMem_Malloc(sizeof(double) * (n + 1));
+    Py_ssize_t *flips = PyMem_Malloc(sizeof(Py_ssize_t) * (n + 1));
+    if (!at || !flips) {
+        PyMem_Free(at);
+        PyMem_Free(flips);
+        PyBuffer_Release(&pv);
+        PyBuffer_Release(&ov);
+        return PyErr_NoMemory();
+    }
+    /* arc length at the start of each step (step i runs from point i to point i + 1, round the loop) */
+    double total = 0.0;
+    for (Py_ssize_t i = 0; i < n; i++) {
+        Py_ssize_t j = i + 1 < n ? i + 1 : 0;
+        at[i] = total;
+        total += hypot(p[2 * j] - p[2 * i], p[2 * j + 1] - p[2 * i + 1]);
+    }
+    for (int axis = 0; axis < 2; axis++) {
+        /* the moving steps whose sign differs from the previous moving step's (the last one, for the first) */
+        Py_ssize_t m = 0, last = -1;
+        for (Py_ssize_t i = n - 1; i >= 0 && last < 0; i--) {
+            Py_ssize_t j = i + 1 < n ? i + 1 : 0;
+            if (p[2 * j + axis] - p[2 * i + axis] != 0)
+                last = i;
+        }
+        if (last < 0)
+            continue;
+        Py_ssize_t lj = last + 1 < n ? last + 1 : 0;
+        int prev = p[2 * lj + axis] - p[2 * last + axis] > 0 ? 1 : -1;
+        for (Py_ssize_t i = 0; i < n; i++) {
+            Py_ssize_t j = i + 1 < n ? i + 1 : 0;
+            double step = p[2 * j + axis] - p[2 * i + axis];
+            if (step == 0)
+                continue;
+            int sign = step > 0 ? 1 : -1;
+            if (sign != prev)
+                flips[m++] = i;
+            prev = sign;
+        }
+        if (m < 2)
+            continue;
+        for (Py_ssize_t k = 0; k < m; k++) {
+            double next = k + 1 < m ? at[flips[k + 1]] : at[flips[0]] + total;
+            double gap = fmod(next - at[flips[k]], total);
+            if (gap < 0)
+                gap += total;
+            if (gap < reach)
+                out[count++] = flips[k];
+        }
+    }
+    PyMem_Free(at);
+    PyMem_Free(flips);
+    PyBuffer_Release(&pv);
+    PyBuffer_Release(&ov);
+    return PyLong_FromSsize_t(count);
+}
+
 static PyMethodDef methods[] = {
     {"loops", py_loops, METH_VARARGS,
      "loops(field, h, w, area) -> (bytearray of (x, y) float64 pairs, loop lengths): the closed zero-level "
      "boundaries of a padded float32 field, ink (> 0) on the left"},
+    {"notches", py_notches, METH_VARARGS,
+     "notches(points, n, reach, out) -> count: one-pixel notches and bumps of a closed boundary, into out"},
     {NULL, NULL, 0, NULL},
 };
 

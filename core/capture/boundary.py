@@ -71,16 +71,6 @@ def notches(points: np.ndarray, reach: float = 2.0) -> np.ndarray:
     many. Their edges are quantised twice, so the boundary strays up to about 0.8 px from the edge instead
     of 0.5.
     """
-    steps = np.diff(np.vstack([points, points[:1]]), axis=0)
-    lengths = np.hypot(steps[:, 0], steps[:, 1])
-    total = float(lengths.sum())
-    at = np.concatenate([[0.0], np.cumsum(lengths)[:-1]])
-    found = []
-    for axis in (0, 1):
-        moving = np.flatnonzero(steps[:, axis] != 0)
-        sign = np.sign(steps[moving, axis])
-        flips = moving[sign != np.roll(sign, 1)]
-        if len(flips) >= 2:
-            gaps = np.mod(np.diff(np.concatenate([at[flips], at[flips[:1]] + total])), total)
-            found.append(flips[gaps < reach])
-    return np.concatenate(found) if found else np.zeros(0, int)
+    pts = np.ascontiguousarray(points, float)
+    out = np.empty(2 * len(pts), np.int64)
+    return out[: _boundary.notches(pts, len(pts), reach, out)]

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from core.capture import _corner
+from core.capture import _corner, _spans
 from core.capture.arclength import cumulative_length, indices_near, points_at
 from core.capture.bezier_fit import AXIS_FLOOR, distances_to_curve, fit_cubic
 from core.capture.boundary import polygon_area
@@ -365,17 +365,14 @@ def extremum_position(raw: np.ndarray, s: np.ndarray, total: float, i: int, tang
 
 
 def _line_fits(pts: np.ndarray, p0: np.ndarray, p3: np.ndarray, tol: float, along_axes: bool = False) -> bool:
-    """Do the points lie within tol of the chord p0-p3 (measured along their crossing axes if asked)?"""
+    """Do the points lie within tol of the chord p0-p3 (measured along their crossing axes if asked)? A
+    closed loop from a node back to itself is never a line."""
     if len(pts) == 0:
         return True
-    d = _unit(p3 - p0)
-    if d is None:  # a closed loop from a node back to itself is never a line
-        return False
-    w = pts - p0
-    off = np.abs(w[:, 0] * d[1] - w[:, 1] * d[0])
-    if along_axes:
-        off = off / _axis_divisor(pts, d)
-    return float(np.maximum.reduce(off)) <= tol
+    pts = np.ascontiguousarray(pts, float)
+    ends = (float(p0[0]), float(p0[1])), (float(p3[0]), float(p3[1]))
+    off = _spans.chord_offset(pts, len(pts), *ends, along_axes, AXIS_FLOOR)
+    return 0.0 <= off <= tol
 
 
 def fit_span(

@@ -4,7 +4,7 @@ diagonal ink joined as 8-connected, odd fields handled without a crash."""
 import numpy as np
 import pytest
 
-from core.capture.boundary import trace_boundaries
+from core.capture.boundary import notches, trace_boundaries
 
 
 def _field(ink: np.ndarray) -> np.ndarray:
@@ -50,3 +50,15 @@ def test_nan_or_uniform_fields_give_no_crash(value):
     loops = trace_boundaries(np.full((4, 4), value, np.float32))
     assert all(len(b.points) >= 3 for b in loops)
     assert trace_boundaries(np.zeros((0, 0), np.float32)) == []
+
+
+def test_a_one_pixel_notch_is_found_and_a_clean_staircase_has_none():
+    ink = np.zeros((12, 12), bool)
+    ink[2:10, 2:10] = True
+    (square,) = trace_boundaries(_field(ink))
+    assert len(notches(square.points)) == 0
+    ink[2, 5] = False  # a notch one pixel wide in the top edge
+    (notched,) = trace_boundaries(_field(ink))
+    found = notched.points[notches(notched.points)]
+    assert len(found) and np.all(np.abs(found[:, 0] - 5.5) <= 1.0)
+    assert len(notches(np.array([[0.0, 0.0], [np.nan, 1.0], [2.0, 0.0]]))) >= 0  # broken points: no crash
