@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from core.capture import _corner
+from core.capture import _corner, _spans
 from core.capture.arclength import cumulative_length, indices_near, points_at
 from core.capture.bezier_fit import AXIS_FLOOR, distances_to_curve, fit_cubic
 from core.capture.boundary import polygon_area
@@ -329,14 +329,14 @@ def extremum_position(raw: np.ndarray, s: np.ndarray, total: float, i: int, tang
 
 
 def _line_fits(pts: np.ndarray, p0: np.ndarray, p3: np.ndarray, tol: float, along_axes: bool = False) -> bool:
-    """Do the points lie within tol of the chord p0-p3 (measured along their crossing axes if asked)?"""
+    """Do the points lie within tol of the chord p0-p3 (measured along their crossing axes if asked)? A
+    closed loop from a node back to itself is never a line."""
     if len(pts) == 0:
         return True
-    d = _unit(p3 - p0)
-    if d is None:  # a closed loop from a node back to itself is never a line
-        return False
-    axis = _unit(d) if along_axes else None  # as _axis_divisor has it
-    return _corner.chord_offset(pts, len(pts), p0, d, axis, AXIS_FLOOR) <= tol
+    pts = np.ascontiguousarray(pts, float)
+    ends = (float(p0[0]), float(p0[1])), (float(p3[0]), float(p3[1]))
+    off = _spans.chord_offset(pts, len(pts), *ends, along_axes, AXIS_FLOOR)
+    return 0.0 <= off <= tol
 
 
 def fit_span(
@@ -413,11 +413,8 @@ def _axis_divisor(pts: np.ndarray, chord: np.ndarray) -> np.ndarray:
     d = _unit(chord)
     if d is None:
         return np.ones(len(pts))
-    # the chord normal (-d[1], d[0]) along each point's axis: (1, 0) on a row of centres, else (0, 1); at
-    # least AXIS_FLOOR (_corner.axis_divisors)
-    out = np.empty(len(pts))
-    _corner.axis_divisors(pts, len(pts), d, AXIS_FLOOR, out)
-    return out
+    # the chord normal (-d[1], d[0]) along each point's axis: (1, 0) on a row of centres, else (0, 1)
+    return np.maximum(np.where(_on_rows(pts), abs(d[1]), abs(d[0])), AXIS_FLOOR)
 
 
 def span_tolerance(settings: FitSettings) -> float:
