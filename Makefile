@@ -16,7 +16,7 @@ DEBS := libxcb-cursor0 libxcb-icccm4 libxcb-keysyms1 libxcb-image0 libxcb-render
 .PHONY: run test lint bench deps venv clean
 
 # the C inner loops of the capture pipeline are built by the editable install: a change to them rebuilds
-$(STAMP): pyproject.toml $(wildcard core/capture/_*.c)
+$(STAMP): pyproject.toml $(wildcard core/capture/_*.[ch])
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/pip install -q --upgrade pip
 	$(BIN)/pip install -q -e '.[dev]'

@@ -1,0 +1,427 @@
+/* The candidate loop of the two-scale corner detector (core.capture.corners.twoscale), in C: per candidate
+ * it fits one arc, two arms and every three straight runs to a few tens of points, where numpy's per-call
+ * overhead was most of the cost. The arithmetic follows the numpy code it replaced operation for
+ * operation (see _small_fits.h), so both take the same decisions.
+ *
+ * Arrays come in through the buffer protocol (_buffers.h); every work array is allocated once per call.
+ */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#include <math.h>
+#include <stdlib.h>
+
+#include "_buffers.h"
+#include "_small_fits.h"
+
+/* Degrees each join of a corner pair turns at least: a binary staircase's own steps turn 45. */
+#define PAIR_ANGLE 50.0
+
+typedef struct {
+    const double *p; /* the boundary, n interleaved points */
+    const double *s; /* arc length at each point */
+    Py_ssize_t n;
+    double total; /* the closed loop's length */
+    /* work arrays of n entries (pts, work: 2 n; sums: 6 (n + 1)) */
+    Py_ssize_t *near, *order, *idx;
+    double *d, *u, *pts, *work, *at, *sums;
+} Loop;
+
+/* First index of the ascending s[0:n] whose value is >= v (right: > v), as numpy's searchsorted. */
+static Py_ssize_t search(const double *s, Py_ssize_t n, double v, int right)
+{
+    Py_ssize_t lo = 0, hi = n;
+    while (lo < hi) {
+        Py_ssize_t mid = lo + (hi - lo) / 2;
+        if (right ? s[mid] <= v : s[mid] < v)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+/* The points of the loop within arc length reach of point i (arclength.indices_near, then the exact
+ * test): their indices (ascending) in L->near and signed arc lengths from i in L->d; returns the count. */
+static Py_ssize_t within(Loop *L, Py_ssize_t i, double reach)
+{
+    const double *s = L->s;
+    Py_ssize_t n = L->n, m = 0;
+    double lo_s = s[i] - reach - 1.0, hi_s = s[i] + reach + 1.0, half = 0.5 * L->total;
+    Py_ssize_t ranges[3][2] = {{0, 0}, {0, n}, {n, n}};
+    if (!(hi_s - lo_s >= L->total)) {
+        ranges[1][0] = search(s, n, lo_s, 0);
+        ranges[1][1] = search(s, n, hi_s, 0);
+        ranges[0][1] = hi_s > L->total ? search(s, n, hi_s - L->total, 1) : 0; /* wrapped past the end */
+        ranges[2][0] = lo_s < 0 ? search(s, n, lo_s + L->total, 0) : n;           /* wrapped before the start */
+    }
+    for (int r = 0; r < 3; r++)
+        for (Py_ssize_t k = ranges[r][0]; k < ranges[r][1] && m < n; k++) {
+            double d = sf_mod(s[k] - s[i] + half, L->total) - half;
+            if (fabs(d) <= reach) {
+                L->near[m] = k;
+                L->d[m++] = d;
+            }
+        }
+    return m;
+}
+
+/* Sum of squared residuals of values (m, 2) to their least-squares line in x, or to their mean where x
+ * takes one value: what a parabola fits where x takes fewer than three values (small_fits.parabola's
+ * lstsq fallback; the residual of a least-squares fit does not depend on which solution is taken). */
+static double degenerate_residual(const double *x, const double *values, Py_ssize_t m)
+{
+    double s0 = (double)m, s1 = 0.0, s2 = 0.0, v[2] = {0.0, 0.0}, xv[2] = {0.0, 0.0}, c0[2], c1[2], sse = 0.0;
+    for (Py_ssize_t k = 0; k < m; k++) {
+        s1 += x[k];
+        s2 += x[k] * x[k];
+        for (int c = 0; c < 2; c++) {
+            v[c] += values[2 * k + c];
+            xv[c] += x[k] * values[2 * k + c];
+        }
+    }
+    double det = s0 * s2 - s1 * s1;
+    for (int c = 0; c < 2; c++) {
+        c1[c] = det > 1e-12 * s0 * s0 ? (s0 * xv[c] - s1 * v[c]) / det : 0.0;
+        c0[c] = (v[c] - c1[c] * s1) / s0;
+    }
+    for (Py_ssize_t k = 0; k < m; k++)
+        for (int c = 0; c < 2; c++) {
+            double r = c0[c] + c1[c] * x[k] - values[2 * k + c];
+            sse += r * r;
+        }
+    return sse;
+}
+
+/* RMS distances of the m points L->near (at signed arc lengths L->d from a candidate, within reach) to
+ * one smooth arc (x and y quadratic in arc length) and to two straight arms meeting at the candidate
+ * (both inf when either side has under three points). */
+static void arc_fits(Loop *L, Py_ssize_t m, double reach, double *smooth, double *corner)
+{
+    Py_ssize_t nb = 0, na = 0;
+    for (Py_ssize_t k = 0; k < m; k++) {
+        nb += L->d[k] <= 0;
+        na += L->d[k] >= 0;
+    }
+    *smooth = *corner = INFINITY;
+    if (nb < 3 || na < 3)
+        return;
+    double *pts = L->pts, *u = L->u, coef[3][2];
+    for (Py_ssize_t k = 0; k < m; k++) {
+        u[k] = L->d[k] / reach;
+        pts[2 * k] = L->p[2 * L->near[k]];
+        pts[2 * k + 1] = L->p[2 * L->near[k] + 1];
+    }
+    if (sf_parabola(u, pts, m, L->work, coef) == 0) {
+        double *square = L->work; /* the parabola is done with work */
+        for (Py_ssize_t k = 0; k < m; k++) {
+            double uu = u[k] * u[k], r[2];
+            for (int c = 0; c < 2; c++)
+                r[c] = fma(uu, coef[2][c], fma(u[k], coef[1][c], coef[0][c])) - pts[2 * k + c];
+            square[k] = r[0] * r[0] + r[1] * r[1];
+        }
+        *smooth = sqrt(sf_sum(square, m) / (double)m);
+    }
+    else
+        *smooth = sqrt(degenerate_residual(u, pts, m) / (double)m);
+    /* the arms: the points at or behind the candidate, then those at or ahead of it */
+    double rms[2];
+    for (int side = 0; side < 2; side++) {
+        Py_ssize_t c = 0;
+        for (Py_ssize_t k = 0; k < m; k++)
+            if (side ? L->d[k] >= 0 : L->d[k] <= 0) {
+                pts[2 * c] = L->p[2 * L->near[k]];
+                pts[2 * c + 1] = L->p[2 * L->near[k] + 1];
+                c++;
+            }
+        rms[side] = sf_line_rms(pts, c, L->work);
+    }
+    *corner = sqrt(((double)nb * (rms[0] * rms[0]) + (double)na * (rms[1] * rms[1])) / (double)(nb + na));
+}
+
+/* The largest rms to three straight runs that makes a corner pair of a candidate whose points are
+ * ``smooth`` from one arc, ``corner`` from two arms meeting at it and ``two`` from the best two lines:
+ * three runs must fit far better than one arc or two lines; splitting a corner that two arms already
+ * explain needs more (a jagged corner's noise buys a third line cheaply). */
+static double pair_bar(double smooth, double corner, int explained, double two)
+{
+    double bar = 0.7 * (two < smooth ? two : smooth);
+    return explained || !(0.4 * corner < bar) ? bar : 0.4 * corner;
+}
+
+/* Scatter (vxx, vyy, vxy) about its centroid of the run pts[a:b] of the sorted points, from the prefix
+ * sums L->sums of (1, x, y, x x, y y, x y). */
+static void run_scatter(const Loop *L, Py_ssize_t a, Py_ssize_t b, double v[3])
+{
+    const double *sa = L->sums + 6 * a, *sb = L->sums + 6 * b;
+    double n = sb[0] - sa[0], sx = sb[1] - sa[1], sy = sb[2] - sa[2];
+    v[0] = (sb[3] - sa[3]) - sx * sx / n;
+    v[1] = (sb[4] - sa[4]) - sy * sy / n;
+    v[2] = (sb[5] - sa[5]) - sx * sy / n;
+}
+
+/* Squared residual sum of the run's total least-squares line. */
+static double run_sse(const Loop *L, Py_ssize_t a, Py_ssize_t b)
+{
+    double v[3];
+    run_scatter(L, a, b, v);
+    double sse = 0.5 * (v[0] + v[1]) - hypot(0.5 * (v[0] - v[1]), v[2]);
+    return sse < 0.0 ? 0.0 : sse;
+}
+
+/* Direction (radians) of the run's total least-squares line, oriented from pts[a] towards pts[b - 1]. */
+static double run_angle(const Loop *L, Py_ssize_t a, Py_ssize_t b)
+{
+    double v[3];
+    run_scatter(L, a, b, v);
+    double theta = 0.5 * atan2(2.0 * v[2], v[0] - v[1]);
+    double cx = L->pts[2 * (b - 1)] - L->pts[2 * a], cy = L->pts[2 * (b - 1) + 1] - L->pts[2 * a + 1];
+    return cx * cos(theta) + cy * sin(theta) < 0 ? theta + M_PI : theta;
+}
+
+/* Degrees from direction a1 to direction a2 (radians), in (-180, 180]. */
+static double signed_turn(double a1, double a2)
+{
+    return (sf_mod(a2 - a1 + M_PI, 2.0 * M_PI) - M_PI) * (180.0 / M_PI);
+}
+
+typedef struct {
+    Py_ssize_t first, second; /* boundary indices of the two joins */
+    double three, two;        /* rms to the three lines, rms to the best two lines */
+} Pair;
+
+/* Order of the near points by signed arc length (ties by position; insertion sort: m is small). */
+static void sort_by_arc(Loop *L, Py_ssize_t m)
+{
+    for (Py_ssize_t k = 0; k < m; k++) {
+        Py_ssize_t t = k;
+        while (t > 0 && L->d[L->order[t - 1]] > L->d[k]) {
+            L->order[t] = L->order[t - 1];
+            t--;
+        }
+        L->order[t] = k;
+    }
+}
+
+/* Two corners less than reach / 2 apart near a candidate (a serif's foot, a bar's end, a notch), which
+ * one arm length cannot tell apart: the best three straight runs through the m points L->near (within
+ * reach, at signed arc lengths L->d from it) whose joins both turn by more than ``angle`` degrees around a
+ * middle run at least a pixel long. The runs are pts[:j], pts[j:k] and pts[k:] of the points sorted by arc
+ * length, each at least two points long, the middle one 1 to reach / 2 long (a step, its joins turning
+ * opposite ways, at least 1.5 px: shorter is a staircase's own jog, not a feature).
+ *
+ * Returns 1 with the two joins, the rms distance to those three lines and the rms to the best two lines
+ * meeting anywhere in reach; 0 when no such three runs exist, or when no three runs at all come within
+ * pair_bar(smooth, corner, explained, two) (the turns of the joins are then not measured). */
+static int corner_pair(Loop *L, Py_ssize_t m, double reach, double angle, double smooth, double corner,
+                       int explained, Pair *out)
+{
+    if (m < 6)
+        return 0;
+    sort_by_arc(L, m);
+    double *pts = L->pts, *at = L->at, *sums = L->sums, mx = 0.0, my = 0.0;
+    for (Py_ssize_t k = 0; k < m; k++) {
+        Py_ssize_t q = L->idx[k] = L->near[L->order[k]];
+        at[k] = L->d[L->order[k]];
+        pts[2 * k] = L->p[2 * q];
+        pts[2 * k + 1] = L->p[2 * q + 1];
+        mx += pts[2 * k];
+        my += pts[2 * k + 1];
+    }
+    mx /= (double)m;
+    my /= (double)m;
+    for (int c = 0; c < 6; c++)
+        sums[c] = 0.0;
+    for (Py_ssize_t k = 0; k < m; k++) {
+        double x = pts[2 * k] - mx, y = pts[2 * k + 1] - my, row[6] = {1.0, x, y, x * x, y * y, x * y};
+        for (int c = 0; c < 6; c++)
+            sums[6 * (k + 1) + c] = sums[6 * k + c] + row[c];
+    }
+    /* two runs pts[:cut], pts[cut:] for cut in 2 .. m - 2 */
+    double best2 = INFINITY, least = INFINITY, half = 0.5 * reach;
+    Py_ssize_t runs = 0;
+    for (Py_ssize_t cut = 2; cut <= m - 2; cut++) {
+        double two = run_sse(L, 0, cut) + run_sse(L, cut, m);
+        if (!(two >= best2))
+            best2 = two;
+    }
+    for (int pass = 0; pass < 2; pass++) {
+        /* pass 0: the least three-run residual; pass 1: the first best of those whose joins turn enough */
+        double best = INFINITY;
+        for (Py_ssize_t j = 2; j <= m - 2; j++)
+            for (Py_ssize_t k = j + 2; k <= m - 2; k++) {
+                double middle = at[k - 1] - at[j];
+                if (!(middle >= 1.0 && middle <= half))
+                    continue;
+                double three = run_sse(L, 0, j) + run_sse(L, j, k) + run_sse(L, k, m);
+                if (pass == 0) {
+                    runs++;
+                    if (!(three >= least))
+                        least = three;
+                    continue;
+                }
+                if (!(three < best))
+                    continue;
+                double mid = run_angle(L, j, k);
+                double t1 = signed_turn(run_angle(L, 0, j), mid), t2 = signed_turn(mid, run_angle(L, k, m));
+                double shortest = t1 * t2 > 0 ? 1.0 : 1.5;
+                if (middle >= shortest && fabs(t1) > angle && fabs(t2) > angle) {
+                    best = three;
+                    out->first = L->idx[j];
+                    out->second = L->idx[k];
+                }
+            }
+        if (pass == 0) {
+            if (runs == 0)
+                return 0;
+            if (sqrt(least / (double)m) > pair_bar(smooth, corner, explained, sqrt(best2 / (double)m)))
+                return 0;
+        }
+        else {
+            if (!isfinite(best))
+                return 0;
+            out->three = sqrt(best / (double)m);
+            out->two = sqrt(best2 / (double)m);
+        }
+    }
+    return 1;
+}
+
+typedef struct {
+    double strength;
+    Py_ssize_t index;
+} Candidate;
+
+/* Strongest first, ties by position (numpy's stable argsort of -strength). */
+static int stronger(const void *a, const void *b)
+{
+    const Candidate *p = a, *q = b;
+    if (p->strength != q->strength)
+        return p->strength > q->strength ? -1 : 1;
+    return (p->index > q->index) - (p->index < q->index);
+}
+
+/* Distance along the closed loop between points i and j. */
+static double loop_distance(const Loop *L, Py_ssize_t i, Py_ssize_t j)
+{
+    double d = fabs(L->s[i] - L->s[j]), other = L->total - d;
+    return other < d ? other : d;
+}
+
+/* The corners of twoscale() (see its docstring): candidates strongest first; each one unless a taken
+ * corner blocks it (closer than scale), with a tolerance dropped where one smooth arc explains it, or
+ * replaced by the two joins of a corner pair; a corner closer than 1 px to one taken is not taken again.
+ * Writes the taken indices (in the order taken) to out; returns their count. */
+static Py_ssize_t candidates(Loop *L, const double *strength, double scale, double angle, double tolerance,
+                             Py_ssize_t *out, char *blocked, Candidate *cand)
+{
+    Py_ssize_t n = L->n, count = 0, taken = 0;
+    for (Py_ssize_t i = 0; i < n; i++)
+        if (strength[i] >= angle)
+            cand[count++] = (Candidate){strength[i], i};
+    qsort(cand, (size_t)count, sizeof(Candidate), stronger);
+    memset(blocked, 0, (size_t)n);
+    double reach = 2.0 * scale, pair_angle = angle > PAIR_ANGLE ? angle : PAIR_ANGLE;
+    for (Py_ssize_t c = 0; c < count; c++) {
+        Py_ssize_t i = cand[c].index, found[2] = {i, -1};
+        if (blocked[i])
+            continue;
+        if (tolerance > 0) {
+            Py_ssize_t m = within(L, i, reach);
+            double smooth, corner;
+            arc_fits(L, m, reach, &smooth, &corner);
+            double limit = 1.25 * corner > 0.35 * tolerance ? 1.25 * corner : 0.35 * tolerance;
+            int explained = isfinite(smooth) && smooth <= limit;
+            Pair pair = {-1, -1, 0.0, 0.0};
+            if (corner_pair(L, m, reach, pair_angle, smooth, corner, explained, &pair) &&
+                pair.three <= pair_bar(smooth, corner, explained, pair.two)) {
+                found[0] = pair.first;
+                found[1] = pair.second;
+            }
+            else if (explained)
+                continue;
+        }
+        for (int f = 0; f < 2 && found[f] >= 0; f++) {
+            Py_ssize_t q = found[f];
+            int close = 0;
+            for (Py_ssize_t t = 0; t < taken && !close; t++)
+                close = loop_distance(L, out[t], q) < 1.0;
+            if (close)
+                continue;
+            out[taken++] = q;
+            for (Py_ssize_t k = 0; k < n; k++)
+                if (loop_distance(L, k, q) < scale)
+                    blocked[k] = 1;
+        }
+    }
+    return taken;
+}
+
+static PyObject *py_corners(PyObject *self, PyObject *args)
+{
+    PyObject *pts_obj, *s_obj, *strength_obj, *out_obj;
+    Py_ssize_t n;
+    double total, scale, angle, tolerance;
+    if (!PyArg_ParseTuple(args, "OnOdOdddO", &pts_obj, &n, &s_obj, &total, &strength_obj, &scale, &angle,
+                          &tolerance, &out_obj))
+        return NULL;
+    if (n < 0)
+        return PyErr_Format(PyExc_ValueError, "n must be >= 0");
+    Py_buffer pts, s, strength, out;
+    if (get_doubles(pts_obj, &pts, 2 * n, 0, "points") < 0)
+        return NULL;
+    if (get_doubles(s_obj, &s, n, 0, "s") < 0) {
+        PyBuffer_Release(&pts);
+        return NULL;
+    }
+    if (get_doubles(strength_obj, &strength, n, 0, "strength") < 0) {
+        PyBuffer_Release(&pts);
+        PyBuffer_Release(&s);
+        return NULL;
+    }
+    if (get_int64s(out_obj, &out, n, 1, "out") < 0) {
+        PyBuffer_Release(&pts);
+        PyBuffer_Release(&s);
+        PyBuffer_Release(&strength);
+        return NULL;
+    }
+    /* the work arrays, one block: Py_ssize_t near, order, idx, found (n each); Candidate (n); double d, u,
+     * at (n each), pts, work (2 n each), sums (6 (n + 1)); char blocked (n) */
+    Py_ssize_t taken = 0, size = n > 0 ? n : 1;
+    size_t bytes = (size_t)size * (4 * sizeof(Py_ssize_t) + sizeof(Candidate) + 13 * sizeof(double) + 1) +
+                   6 * sizeof(double);
+    char *block = PyMem_Malloc(bytes);
+    if (block == NULL) {
+        PyBuffer_Release(&pts);
+        PyBuffer_Release(&s);
+        PyBuffer_Release(&strength);
+        PyBuffer_Release(&out);
+        return PyErr_NoMemory();
+    }
+    Py_ssize_t *ints = (Py_ssize_t *)block, *found = ints + 3 * size;
+    Candidate *cand = (Candidate *)(ints + 4 * size);
+    double *reals = (double *)(cand + size);
+    Loop L = {pts.buf, s.buf, n, total, ints, ints + size, ints + 2 * size,
+              reals, reals + size, reals + 3 * size, reals + 5 * size, reals + 2 * size, reals + 7 * size};
+    char *blocked = (char *)(reals + 13 * size + 6);
+    taken = candidates(&L, strength.buf, scale, angle, tolerance, found, blocked, cand);
+    for (Py_ssize_t t = 0; t < taken; t++)
+        ((int64_t *)out.buf)[t] = found[t];
+    PyMem_Free(block);
+    PyBuffer_Release(&pts);
+    PyBuffer_Release(&s);
+    PyBuffer_Release(&strength);
+    PyBuffer_Release(&out);
+    return PyLong_FromSsize_t(taken);
+}
+
+static PyMethodDef methods[] = {
+    {"corners", py_corners, METH_VARARGS,
+     "corners(points, n, s, total, strength, scale, angle, tolerance, out) -> count: twoscale's corners, in "
+     "the order taken, written to out (int64, n)"},
+    {NULL, NULL, 0, NULL},
+};
+
+static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_twoscale", "The two-scale corner detector's candidate loop.",
+                                    -1, methods};
+
+PyMODINIT_FUNC PyInit__twoscale(void) { return PyModule_Create(&module); }
