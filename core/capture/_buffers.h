@@ -36,4 +36,11 @@ static inline int get_int64s(PyObject *obj, Py_buffer *view, Py_ssize_t n, int w
     return get_items(obj, view, n, writable, "l\0q\0\0", 8, what);
 }
 
+/* Release the first n of views. */
+static inline void release_all(Py_buffer *views, int n)
+{
+    for (int k = 0; k < n; k++)
+        PyBuffer_Release(&views[k]);
+}
+
 #endif

@@ -356,7 +356,7 @@ static Py_ssize_t candidates(Loop *L, const double *strength, double scale, doub
     return taken;
 }
 
-static PyObject *py_corners(PyObject *self, PyObject *args)
+static PyObject *py_corners(PyObject *Py_UNUSED(self), PyObject *args)
 {
     PyObject *pts_obj, *s_obj, *strength_obj, *out_obj;
     Py_ssize_t n;
@@ -366,22 +366,19 @@ static PyObject *py_corners(PyObject *self, PyObject *args)
         return NULL;
     if (n < 0)
         return PyErr_Format(PyExc_ValueError, "n must be >= 0");
-    Py_buffer pts, s, strength, out;
-    if (get_doubles(pts_obj, &pts, 2 * n, 0, "points") < 0)
+    Py_buffer views[4]; /* points, s, strength, out */
+    if (get_doubles(pts_obj, &views[0], 2 * n, 0, "points") < 0)
         return NULL;
-    if (get_doubles(s_obj, &s, n, 0, "s") < 0) {
-        PyBuffer_Release(&pts);
-        return NULL;
-    }
-    if (get_doubles(strength_obj, &strength, n, 0, "strength") < 0) {
-        PyBuffer_Release(&pts);
-        PyBuffer_Release(&s);
+    if (get_doubles(s_obj, &views[1], n, 0, "s") < 0) {
+        release_all(views, 1);
         return NULL;
     }
-    if (get_int64s(out_obj, &out, n, 1, "out") < 0) {
-        PyBuffer_Release(&pts);
-        PyBuffer_Release(&s);
-        PyBuffer_Release(&strength);
+    if (get_doubles(strength_obj, &views[2], n, 0, "strength") < 0) {
+        release_all(views, 2);
+        return NULL;
+    }
+    if (get_int64s(out_obj, &views[3], n, 1, "out") < 0) {
+        release_all(views, 3);
         return NULL;
     }
     /* the work arrays, one block: Py_ssize_t near, order, idx, found (n each); Candidate (n); double d, u,
@@ -391,26 +388,20 @@ static PyObject *py_corners(PyObject *self, PyObject *args)
                    6 * sizeof(double);
     char *block = PyMem_Malloc(bytes);
     if (block == NULL) {
-        PyBuffer_Release(&pts);
-        PyBuffer_Release(&s);
-        PyBuffer_Release(&strength);
-        PyBuffer_Release(&out);
+        release_all(views, 4);
         return PyErr_NoMemory();
     }
     Py_ssize_t *ints = (Py_ssize_t *)block, *found = ints + 3 * size;
     Candidate *cand = (Candidate *)(ints + 4 * size);
     double *reals = (double *)(cand + size);
-    Loop L = {pts.buf, s.buf, n, total, ints, ints + size, ints + 2 * size,
+    Loop L = {views[0].buf, views[1].buf, n, total, ints, ints + size, ints + 2 * size,
               reals, reals + size, reals + 3 * size, reals + 5 * size, reals + 2 * size, reals + 7 * size};
     char *blocked = (char *)(reals + 13 * size + 6);
-    taken = candidates(&L, strength.buf, scale, angle, tolerance, found, blocked, cand);
+    taken = candidates(&L, views[2].buf, scale, angle, tolerance, found, blocked, cand);
     for (Py_ssize_t t = 0; t < taken; t++)
-        ((int64_t *)out.buf)[t] = found[t];
+        ((int64_t *)views[3].buf)[t] = found[t];
     PyMem_Free(block);
-    PyBuffer_Release(&pts);
-    PyBuffer_Release(&s);
-    PyBuffer_Release(&strength);
-    PyBuffer_Release(&out);
+    release_all(views, 4);
     return PyLong_FromSsize_t(taken);
 }
 

@@ -52,6 +52,8 @@ def twoscale(
 
     With a ``tolerance`` (the boundary's noise, px), a candidate that one smooth arc over +-2 scale explains
     within it is dropped, unless three straight runs explain it far better (a corner pair, both kept).
+    The candidate loop (strongest first: the arc and arm fits, the corner pairs, the blocking of
+    neighbours) is in C, core/capture/_twoscale.c.
     """
     pts = np.ascontiguousarray(as_boundary(points))
     n = len(pts)
