@@ -56,7 +56,7 @@ static Py_ssize_t within(Loop *L, Py_ssize_t i, double reach)
     }
     for (int r = 0; r < 3; r++)
         for (Py_ssize_t k = ranges[r][0]; k < ranges[r][1] && m < n; k++) {
-            double d = sf_mod(s[k] - s[i] + half, L->total) - half;
+            double d = small_mod(s[k] - s[i] + half, L->total) - half;
             if (fabs(d) <= reach) {
                 L->near[m] = k;
                 L->d[m++] = d;
@@ -111,7 +111,7 @@ static void arc_fits(Loop *L, Py_ssize_t m, double reach, double *smooth, double
         pts[2 * k] = L->p[2 * L->near[k]];
         pts[2 * k + 1] = L->p[2 * L->near[k] + 1];
     }
-    if (sf_parabola(u, pts, m, L->work, coef) == 0) {
+    if (small_parabola(u, pts, m, L->work, coef) == 0) {
         double *square = L->work; /* the parabola is done with work */
         for (Py_ssize_t k = 0; k < m; k++) {
             double uu = u[k] * u[k], r[2];
@@ -119,7 +119,7 @@ static void arc_fits(Loop *L, Py_ssize_t m, double reach, double *smooth, double
                 r[c] = fma(uu, coef[2][c], fma(u[k], coef[1][c], coef[0][c])) - pts[2 * k + c];
             square[k] = r[0] * r[0] + r[1] * r[1];
         }
-        *smooth = sqrt(sf_sum(square, m) / (double)m);
+        *smooth = sqrt(small_sum(square, m) / (double)m);
     }
     else
         *smooth = sqrt(degenerate_residual(u, pts, m) / (double)m);
@@ -128,12 +128,9 @@ static void arc_fits(Loop *L, Py_ssize_t m, double reach, double *smooth, double
     for (int side = 0; side < 2; side++) {
         Py_ssize_t c = 0;
         for (Py_ssize_t k = 0; k < m; k++)
-            if (side ? L->d[k] >= 0 : L->d[k] <= 0) {
-                pts[2 * c] = L->p[2 * L->near[k]];
-                pts[2 * c + 1] = L->p[2 * L->near[k] + 1];
-                c++;
-            }
-        rms[side] = sf_line_rms(pts, c, L->work);
+            if (side ? L->d[k] >= 0 : L->d[k] <= 0)
+                L->idx[c++] = L->near[k];
+        rms[side] = small_line_rms(L->p, L->idx, c);
     }
     *corner = sqrt(((double)nb * (rms[0] * rms[0]) + (double)na * (rms[1] * rms[1])) / (double)(nb + na));
 }
@@ -181,7 +178,7 @@ static double run_angle(const Loop *L, Py_ssize_t a, Py_ssize_t b)
 /* Degrees from direction a1 to direction a2 (radians), in (-180, 180]. */
 static double signed_turn(double a1, double a2)
 {
-    return (sf_mod(a2 - a1 + M_PI, 2.0 * M_PI) - M_PI) * (180.0 / M_PI);
+    return (small_mod(a2 - a1 + M_PI, 2.0 * M_PI) - M_PI) * (180.0 / M_PI);
 }
 
 typedef struct {
