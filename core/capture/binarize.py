@@ -115,18 +115,17 @@ def despeckle(field: np.ndarray, ink: np.ndarray, min_area: int) -> tuple[np.nda
     out = ink.copy()
     changed = False
     for value, connectivity in ((True, 8), (False, 4)):
-        mask = (out == value).astype(np.uint8)
-        n, labels, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=connectivity)
-        small = np.flatnonzero(stats[:, cv2.CC_STAT_AREA] < min_area)
-        small = small[small > 0]  # label 0 is the other colour
-        if small.size:
-            if not value:  # paper components touching the border are the background, never holes
-                x, y, w, h = (stats[small, k] for k in range(4))
-                inner = (x > 0) & (y > 0) & (x + w < ink.shape[1]) & (y + h < ink.shape[0])
-                small = small[inner]
-            if small.size:
-                out[np.isin(labels, small)] = not value
-                changed = True
+        mask = (out == value).view(np.uint8)
+        n, labels = cv2.connectedComponents(mask, connectivity=connectivity)
+        area = np.bincount(labels.ravel(), minlength=n)
+        small = area < min_area
+        small[0] = False  # label 0 is the other colour
+        if not value:  # paper components touching the border are the background, never holes
+            small[labels[[0, -1]]] = False
+            small[labels[:, [0, -1]]] = False
+        if small.any():
+            out[small[labels]] = not value
+            changed = True
     if not changed:
         return field, ink
     f = field.copy()
