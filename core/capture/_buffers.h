@@ -21,7 +21,7 @@ static inline int get_doubles(PyObject *obj, Py_buffer *view, Py_ssize_t n, int 
     return 0;
 }
 
-/* A read-only (or writable) int64 buffer of at least n values. */
+/* A read-only (or writable) buffer of at least n int64 values. */
 static inline int get_int64s(PyObject *obj, Py_buffer *view, Py_ssize_t n, int writable, const char *what)
 {
     if (PyObject_GetBuffer(obj, view, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT | (writable ? PyBUF_WRITABLE : 0)) < 0)

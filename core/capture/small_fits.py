@@ -3,30 +3,14 @@
 numpy.linalg's SVD-based solvers cost tens of microseconds a call whatever the size; these fits are a few
 sums: a total least-squares line from the eigen-decomposition of the 2 x 2 scatter matrix, a parabola from
 its 3 x 3 normal equations solved by cofactors (abscissae scaled to [-1, 1] first, which keeps them well
-conditioned). The line's direction and the points' largest distance from it, which corner refinement asks
-for in its inner loop, are in C (_small_fits.h, by the same method).
+conditioned). The total least-squares line (its direction, the points' rms and largest distance from it),
+which corner detection and refinement ask for in their inner loops, is in C only (_small_fits.h, by the
+same method, beside a C copy of this parabola for the loops that need one there).
 """
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
-
-
-def _scatter(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, float, float]:
-    """Centroid, the offsets x and y from it, and the entries (xx, xy, yy) of the scatter matrix about it."""
-    c = np.add.reduce(pts, axis=0) / len(pts)  # the mean (np.mean's own arithmetic, without its overhead)
-    cx, cy = c.tolist()
-    dx, dy = pts[:, 0] - cx, pts[:, 1] - cy
-    return c, dx, dy, float(dx @ dx), float(dx @ dy), float(dy @ dy)
-
-
-def line_rms(pts: np.ndarray) -> float:
-    """Root-mean-square distance of the points to their total least-squares line."""
-    _, _, _, a, b, d = _scatter(pts)
-    small = max(0.5 * (a + d) - math.hypot(0.5 * (a - d), b), 0.0)  # the smaller eigenvalue
-    return math.sqrt(small / len(pts))
 
 
 def parabola(u: np.ndarray, values: np.ndarray) -> np.ndarray:
