@@ -409,7 +409,7 @@ static double worst_distance(const double *ctrl, const double *pts, const double
 }
 
 /* fit_cubic(points, n, p0, p3, d0, d3, rounds, tolerance, axes, floor, control, t) -> (error, worst): see
- * bezier_fit.fit_cubic. points (n, 2); p0, p3 (x, y); d0, d3 unit (x, y) or None; axes (n, 2) or None, with
+ * bezier_fit.fit_cubic. points (n, 2); p0, p3 (x, y) sequences; d0, d3 unit (x, y) or None; axes (n, 2) or None, with
  * floor the least |cos| of an offset's angle to its axis; control (4, 2) and t (n) are filled in. */
 static PyObject *py_fit_cubic(PyObject *self, PyObject *args)
 {
@@ -421,9 +421,9 @@ static PyObject *py_fit_cubic(PyObject *self, PyObject *args)
                           &rounds, &tol, &axes_obj, &axis_floor, &ctrl_obj, &t_obj))
         return NULL;
     Ends e = {x3 - x0, y3 - y0, d0_obj != Py_None, d3_obj != Py_None, 0, 0, 0, 0, 0};
-    if (e.fixed0 && !PyArg_ParseTuple(d0_obj, "dd", &e.ax, &e.ay))
+    if (e.fixed0 && !PyArg_Parse(d0_obj, "(dd)", &e.ax, &e.ay))
         return NULL;
-    if (e.fixed3 && !PyArg_ParseTuple(d3_obj, "dd", &e.bx, &e.by))
+    if (e.fixed3 && !PyArg_Parse(d3_obj, "(dd)", &e.bx, &e.by))
         return NULL;
     e.chord = hypot(e.x3, e.y3);
     Py_buffer pb, cb, tb, ab = {0};

@@ -16,16 +16,15 @@ taken relative to the start point, which keeps the power form's cancellations sm
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from functools import lru_cache
+from typing import NamedTuple
 
 import numpy as np
 
 from core.capture import _bezier
 
 
-@dataclass(frozen=True, slots=True)
-class CubicFit:
+class CubicFit(NamedTuple):
     control: np.ndarray  # (4, 2)
     error: float  # max distance (px) of the points to the curve
     worst: int  # index of the point farthest from the curve
@@ -83,11 +82,7 @@ def fit_cubic(
     pts = np.ascontiguousarray(points, float).reshape(-1, 2)
     n = len(pts)
     control, t = np.empty((4, 2)), np.empty(n)
-    ends = (float(p0[0]), float(p0[1])), (float(p3[0]), float(p3[1]))
-    tangents = [None if d is None else (float(d[0]), float(d[1])) for d in (d0, d3)]
     if axes is not None:
         axes = np.ascontiguousarray(axes, float)
-    error, worst = _bezier.fit_cubic(
-        pts, n, *ends, *tangents, rounds, tolerance, axes, AXIS_FLOOR, control, t
-    )
+    error, worst = _bezier.fit_cubic(pts, n, p0, p3, d0, d3, rounds, tolerance, axes, AXIS_FLOOR, control, t)
     return CubicFit(control, error, worst, t)

@@ -52,13 +52,14 @@ def trace_boundaries(field: np.ndarray, min_points: int = 3, area: bool = False)
     f = np.pad(np.asarray(field, np.float32), 1, constant_values=-1.0)
     data, lengths = _boundary.loops(f, f.shape[0], f.shape[1], area)
     pos = np.frombuffer(data, float).reshape(-1, 2)
-    loops: list[Boundary] = []
+    loops: list[tuple[Boundary, float]] = []
     for end, count in zip(np.cumsum(lengths).tolist(), lengths, strict=True):
         if count >= min_points:
             pts = pos[end - count : end]
-            loops.append(Boundary(pts, polygon_area(pts) > 0))
-    loops.sort(key=lambda b: (b.hole, -abs(polygon_area(b.points))))
-    return loops
+            area = polygon_area(pts)
+            loops.append((Boundary(pts, area > 0), area))
+    loops.sort(key=lambda loop: (loop[0].hole, -abs(loop[1])))
+    return [b for b, _ in loops]
 
 
 def notches(points: np.ndarray, reach: float = 2.0) -> np.ndarray:
