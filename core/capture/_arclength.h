@@ -1,25 +1,9 @@
 /* Arc length on closed point loops for the C inner loops of the capture stages (the arithmetic of
- * core.capture.arclength, which is numpy's: np.mod for wrapping, np.interp between the points). */
+ * core.capture.arclength, which is numpy's: np.mod for wrapping (small_mod), np.interp between the points). */
 #ifndef GLYPHSMITH_ARCLENGTH_H
 #define GLYPHSMITH_ARCLENGTH_H
 
-#include <Python.h>
-#include <math.h>
-
-/* a mod b with the sign of b, as numpy's remainder has it. */
-static inline double loop_mod(double a, double b)
-{
-    double mod = fmod(a, b);
-    if (!b)
-        return mod;
-    if (mod) {
-        if ((b < 0) != (mod < 0))
-            mod += b;
-    } else {
-        mod = copysign(0.0, b);
-    }
-    return mod;
-}
+#include "_small_fits.h" /* small_mod */
 
 /* The point (out[0], out[1]) of the closed polygon of n >= 1 points at arc length q (any real value; it wraps),
  * s the arc length at each point (ascending from 0) and total the loop's length: np.interp's arithmetic over the
@@ -27,7 +11,7 @@ static inline double loop_mod(double a, double b)
 static inline void loop_point_at(const double *pts, const double *s, Py_ssize_t n, double total, double q,
                                  double *out)
 {
-    double x = loop_mod(q, total);
+    double x = small_mod(q, total);
     if (isnan(x)) {
         out[0] = out[1] = x;
         return;

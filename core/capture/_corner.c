@@ -84,8 +84,8 @@ static ArmCounts corner_arms(const double *raw, const double *s, Py_ssize_t n, d
         double d = s[w] - s[i];
         pts[2 * k] = raw[2 * w];
         pts[2 * k + 1] = raw[2 * w + 1];
-        ahead[k] = loop_mod(d, total);
-        behind[k] = loop_mod(-d, total);
+        ahead[k] = small_mod(d, total);
+        behind[k] = small_mod(-d, total);
         if (ahead[k] < far || behind[k] < far)
             close[c.close++] = w;
     }
@@ -155,7 +155,7 @@ static PyObject *py_tls_residual(PyObject *self, PyObject *args)
 static inline double sign(double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : x); } /* numpy's: NaN stays NaN */
 
 /* Does a boundary point at height y lie between horizontal neighbours, on a row of centres (y = k + 1/2)? */
-static inline int on_row(double y) { return fabs(loop_mod(y, 1.0) - 0.5) < 1e-6; }
+static inline int on_row(double y) { return fabs(small_mod(y, 1.0) - 0.5) < 1e-6; }
 
 /* The ink and the paper pixel centre either side of boundary point i of the n in raw (binary crossings: half a
  * pixel along the crossing axis, the one between horizontal neighbours on a row of centres, y = k + 1/2; ink
@@ -337,7 +337,7 @@ static Py_ssize_t run_extrema(const double *sm, const double *s, Py_ssize_t n, d
     /* arc length along the run; a run round the whole loop (one corner, or none) ends at total, not 0 */
     arc[0] = 0.0;
     for (Py_ssize_t k = 1; k < len; k++)
-        arc[k] = arc[k - 1] + loop_mod(s[run[k]] - s[run[k - 1]], total);
+        arc[k] = arc[k - 1] + small_mod(s[run[k]] - s[run[k - 1]], total);
     double length = arc[len - 1];
     Py_ssize_t count = 0;
     for (int axis = 0; axis < 2; axis++) {
