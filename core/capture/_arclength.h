@@ -74,7 +74,7 @@ static inline Py_ssize_t loop_search(const double *s, Py_ssize_t n, double v, in
 
 /* Indices (ascending) of a closed loop's points within about `reach` of point i along it, into out (room for
  * n); returns how many: every point within reach and perhaps a few just beyond, found by bisection instead of
- * measuring the whole loop (core.capture.arclength.indices_near). */
+ * measuring the whole loop. */
 static inline Py_ssize_t loop_window(const double *s, Py_ssize_t n, double total, Py_ssize_t i, double reach,
                                      Py_ssize_t *out)
 {

@@ -440,6 +440,80 @@ static PyObject *py_run_extrema(PyObject *self, PyObject *args)
     return out;
 }
 
+/* Where the boundary near point i of the n in raw peaks across an axis-aligned tangent (`along`: 0 where the
+ * tangent is horizontal, 1 vertical): the vertex of the least-squares parabola (small_parabola) of the
+ * points within arc length w of it, across against along, a binary staircase's flat top saying little on its
+ * own. Writes it to out; raw[i] itself where fewer than five points or less than a pixel along give no
+ * parabola, or their abscissae take fewer than three values. */
+static void extremum_position(const double *raw, const double *s, Py_ssize_t n, double total, Py_ssize_t i,
+                              int along, double w, Py_ssize_t *window, double *work, double *out)
+{
+    int across = 1 - along;
+    double *u = work, *pts = work + n, *scratch = work + 3 * n;
+    Py_ssize_t m = loop_window(s, n, total, i, w, window), kept = 0;
+    double lo = INFINITY, hi = -INFINITY;
+    for (Py_ssize_t k = 0; k < m; k++) {
+        const double *p = raw + 2 * window[k];
+        double d = fabs(s[window[k]] - s[i]), wrapped = total - d;
+        d = (wrapped < d || isnan(wrapped)) ? wrapped : d; /* np.minimum */
+        if (!(d <= w))
+            continue;
+        pts[2 * kept] = p[0];
+        pts[2 * kept + 1] = p[1];
+        u[kept] = p[along] - raw[2 * i + along];
+        lo = small_max(lo, -u[kept]);
+        hi = small_max(hi, u[kept]);
+        kept++;
+    }
+    double coef[3][2];
+    out[0] = raw[2 * i];
+    out[1] = raw[2 * i + 1];
+    if (kept < 5 || hi + lo < 1.0 || small_parabola(u, pts, kept, scratch, coef) < 0)
+        return;
+    double c0 = coef[0][across], c1 = coef[1][across], c2 = coef[2][across];
+    double uv = fabs(c2) > 1e-9 ? -c1 / (2 * c2) : 0.0;
+    if (fabs(uv) > 0.5 * w)
+        uv = 0.0;
+    out[along] = raw[2 * i + along] + uv;
+    out[across] = c0 + c1 * uv + c2 * uv * uv;
+}
+
+static PyObject *py_extremum_position(PyObject *self, PyObject *args)
+{
+    PyObject *raw_obj, *s_obj, *out_obj;
+    Py_ssize_t n, i;
+    double total, w;
+    int along;
+    if (!PyArg_ParseTuple(args, "OOndnidO", &raw_obj, &s_obj, &n, &total, &i, &along, &w, &out_obj))
+        return NULL;
+    if (i < 0 || i >= n || along < 0 || along > 1) {
+        PyErr_Format(PyExc_ValueError, "extremum_position: point %zd of %zd, axis %d", i, n, along);
+        return NULL;
+    }
+    PyObject *objs[] = {raw_obj, s_obj, out_obj};
+    Py_ssize_t sizes[] = {2 * n, n, 2};
+    const char *names[] = {"raw", "s", "out"};
+    Py_buffer v[3];
+    for (int b = 0; b < 3; b++) {
+        if (get_doubles(objs[b], &v[b], sizes[b], b == 2, names[b]) < 0) {
+            release_all(v, b);
+            return NULL;
+        }
+    }
+    Py_ssize_t *window = PyMem_Malloc((n + 1) * sizeof(Py_ssize_t));
+    double *work = PyMem_Malloc((5 * n + 1) * sizeof(double));
+    if (window == NULL || work == NULL)
+        PyErr_NoMemory();
+    else
+        extremum_position(v[0].buf, v[1].buf, n, total, i, along, w, window, work, v[2].buf);
+    PyMem_Free(window);
+    PyMem_Free(work);
+    release_all(v, 3);
+    if (PyErr_Occurred())
+        return NULL;
+    Py_RETURN_NONE;
+}
+
 static PyMethodDef methods[] = {
     {"corner_arms", py_corner_arms, METH_VARARGS,
      "corner_arms(raw, s, n, total, i, near, far, longest, room_behind, room_ahead, max_residual, lines, "
@@ -455,6 +529,9 @@ static PyMethodDef methods[] = {
     {"run_extrema", py_run_extrema, METH_VARARGS,
      "run_extrema(sm, s, n, total, run, len, h) -> [(index, tx, ty)]: the run's points with an axis-aligned "
      "tangent, and that tangent"},
+    {"extremum_position", py_extremum_position, METH_VARARGS,
+     "extremum_position(raw, s, n, total, i, along, w, out): where the boundary near point i peaks across an "
+     "axis-aligned tangent"},
     {NULL, NULL, 0, NULL},
 };
 

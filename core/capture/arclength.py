@@ -24,16 +24,3 @@ def points_at(points: np.ndarray, s: np.ndarray, total: float, query: np.ndarray
     x = np.interp(q, ss, np.concatenate([points[:, 0], points[:1, 0]]))
     y = np.interp(q, ss, np.concatenate([points[:, 1], points[:1, 1]]))
     return np.column_stack([x, y])
-
-
-def indices_near(s: np.ndarray, total: float, i: int, reach: float) -> np.ndarray:
-    """Indices (ascending) of a closed loop's points within about ``reach`` of point i along it: every point
-    within reach and perhaps a few just beyond (the caller applies its own test), found by bisection
-    instead of measuring the whole loop."""
-    lo_s, hi_s = s[i] - reach - 1.0, s[i] + reach + 1.0
-    if hi_s - lo_s >= total:
-        return np.arange(len(s))
-    lo, hi = s.searchsorted((lo_s, hi_s)).tolist()
-    head = int(s.searchsorted(hi_s - total, side="right")) if hi_s > total else 0  # wrapped past the end
-    tail = int(s.searchsorted(lo_s + total)) if lo_s < 0 else len(s)  # wrapped before the start
-    return np.concatenate([np.arange(head), np.arange(lo, hi), np.arange(tail, len(s))])

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from core.capture import _corner, _spans
-from core.capture.arclength import cumulative_length, indices_near, points_at
+from core.capture.arclength import cumulative_length, points_at
 from core.capture.bezier_fit import AXIS_FLOOR, distances_to_curve, fit_cubic
 from core.capture.boundary import polygon_area
 from core.capture.conic_fit import circle_nodes, fit_circle, fit_conic_weight
@@ -308,23 +308,10 @@ def run_extrema(
 def extremum_position(raw: np.ndarray, s: np.ndarray, total: float, i: int, tangent: np.ndarray, w: float):
     """Where the boundary near point i peaks along the normal of an axis-aligned tangent: the vertex of a
     least-squares parabola through the raw points within arc length w (a binary staircase's flat top says
-    little on its own; the parabola pools the points around it)."""
-    window = indices_near(s, total, i, w)
-    d = np.abs(s[window] - s[i])
-    d = np.minimum(d, total - d)
-    pts = raw[window[d <= w]]
-    along, across = (0, 1) if abs(tangent[0]) > 0.5 else (1, 0)
-    u = pts[:, along] - raw[i, along]
-    v = pts[:, across]
-    if len(pts) < 5 or np.ptp(u) < 1.0:
-        return raw[i].copy()
-    c0, c1, c2 = parabola(u, v).tolist()
-    uv = -c1 / (2 * c2) if abs(c2) > 1e-9 else 0.0
-    if abs(uv) > 0.5 * w:
-        uv = 0.0
+    little on its own; the parabola pools the points around it). Point i itself where fewer than five points
+    or less than a pixel along the tangent give no parabola, or a vertex more than w/2 along (_corner)."""
     out = np.empty(2)
-    out[along] = raw[i, along] + uv
-    out[across] = c0 + c1 * uv + c2 * uv * uv
+    _corner.extremum_position(raw, s, len(raw), total, i, 0 if abs(tangent[0]) > 0.5 else 1, w, out)
     return out
 
 
