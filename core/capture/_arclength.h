@@ -7,9 +7,10 @@
 
 /* The point (out[0], out[1]) of the closed polygon of n >= 1 points at arc length q (any real value; it wraps),
  * s the arc length at each point (ascending from 0) and total the loop's length: np.interp's arithmetic over the
- * points with the first repeated at `total`. */
+ * points with the first repeated at `total`. *guess is the edge the previous query fell on (0 at first), where
+ * successive queries along the loop find the next one in a step or two; it is updated. */
 static inline void loop_point_at(const double *pts, const double *s, Py_ssize_t n, double total, double q,
-                                 double *out)
+                                 Py_ssize_t *guess, double *out)
 {
     double x = small_mod(q, total);
     if (isnan(x)) {
@@ -30,16 +31,22 @@ static inline void loop_point_at(const double *pts, const double *s, Py_ssize_t 
         out[1] = FP(0, 1);
         return;
     }
-    /* the last j with xp[j] <= x */
-    Py_ssize_t lo = 0, hi = len;
-    while (lo < hi) {
-        Py_ssize_t mid = lo + ((hi - lo) >> 1);
-        if (x >= XP(mid))
-            lo = mid + 1;
-        else
-            hi = mid;
+    /* the last j with xp[j] <= x (a single one: np.interp's search finds the same) */
+    Py_ssize_t j = *guess;
+    for (int step = 0; step < 2 && j >= 0 && j < len && XP(j) <= x && j + 1 < len && XP(j + 1) <= x; step++)
+        j++;
+    if (!(j >= 0 && j < len && XP(j) <= x && (j + 1 == len || x < XP(j + 1)))) {
+        Py_ssize_t lo = 0, hi = len;
+        while (lo < hi) {
+            Py_ssize_t mid = lo + ((hi - lo) >> 1);
+            if (x >= XP(mid))
+                lo = mid + 1;
+            else
+                hi = mid;
+        }
+        j = lo - 1;
     }
-    Py_ssize_t j = lo - 1;
+    *guess = j;
     for (int c = 0; c < 2; c++) {
         if (j == len - 1 || XP(j) == x) {
             out[c] = FP(j, c);
@@ -99,6 +106,20 @@ static inline Py_ssize_t loop_window(const double *s, Py_ssize_t n, double total
     for (Py_ssize_t k = tail; k < n; k++)
         out[m++] = k;
     return m;
+}
+
+/* The arc length at each of the n points (x, y pairs) into s, from 0, and the length of the polyline
+ * through them (a closed loop's closing edge included): the hypot of each edge, summed in order. */
+static inline double loop_lengths(const double *pts, Py_ssize_t n, int closed, double *s)
+{
+    double total = 0.0;
+    for (Py_ssize_t k = 0; k < n; k++) {
+        s[k] = total;
+        Py_ssize_t next = k + 1 < n ? k + 1 : 0;
+        if (k + 1 < n || closed)
+            total += hypot(pts[2 * next] - pts[2 * k], pts[2 * next + 1] - pts[2 * k + 1]);
+    }
+    return total;
 }
 
 #endif

@@ -327,10 +327,11 @@ static Py_ssize_t run_extrema(const double *sm, const double *s, Py_ssize_t n, d
                               Py_ssize_t len, double h, double *work, Extremum *found)
 {
     double *der = work, *arc = work + 2 * len, *pos = work + 3 * len;
+    Py_ssize_t behind = 0, ahead = 0;
     for (Py_ssize_t k = 0; k < len; k++) {
         double lo[2], hi[2];
-        loop_point_at(sm, s, n, total, s[run[k]] - h, lo);
-        loop_point_at(sm, s, n, total, s[run[k]] + h, hi);
+        loop_point_at(sm, s, n, total, s[run[k]] - h, &behind, lo);
+        loop_point_at(sm, s, n, total, s[run[k]] + h, &ahead, hi);
         der[2 * k] = hi[0] - lo[0];
         der[2 * k + 1] = hi[1] - lo[1];
     }
