@@ -1,7 +1,9 @@
-/* The candidate loop of the two-scale corner detector (core.capture.corners.twoscale), in C: per candidate
- * it fits one arc, two arms and every three straight runs to a few tens of points, where numpy's per-call
- * overhead was most of the cost. The arithmetic follows the numpy code it replaced operation for
- * operation (see _small_fits.h), so both take the same decisions.
+/* The two-scale corner detector (core.capture.corners.twoscale, whose docstring explains the method), in
+ * C: the chords at two arc lengths round every point, the corner strength from their angles, and the
+ * candidate loop, which per candidate fits one arc, two arms and every three straight runs to a few tens
+ * of points, where numpy's per-call overhead was most of the cost. The arithmetic follows the numpy code
+ * it replaced operation for operation (see _small_fits.h), so both take the same decisions; the chord
+ * angles themselves are numpy's arctan2 (its SIMD arctan2 rounds differently from the C library's).
  *
  * Arrays come in through the buffer protocol (_buffers.h); every work array is allocated once per call.
  */
@@ -38,6 +40,70 @@ static Py_ssize_t search(const double *s, Py_ssize_t n, double v, int right)
             hi = mid;
     }
     return lo;
+}
+
+/* The point of the closed polygon at arc length q (any real value; it wraps), as arclength.points_at has
+ * it: numpy's remainder, then np.interp over the arc lengths with the first point again at the end. */
+static void point_at(const Loop *L, double q, double *out)
+{
+    const double *s = L->s, *p = L->p;
+    Py_ssize_t n = L->n;
+    q = small_mod(q, L->total);
+    if (isnan(q)) {
+        out[0] = out[1] = q;
+        return;
+    }
+    /* the last knot j of s[0 .. n - 1], total at or below q: np.interp's interval */
+    Py_ssize_t j = q >= L->total ? n : search(s, n, q, 1) - 1;
+    if (j < 0) { /* below the first knot: np.interp's left value */
+        out[0] = p[0];
+        out[1] = p[1];
+        return;
+    }
+    const double *a = p + 2 * j, *b = p + 2 * (j + 1 < n ? j + 1 : 0);
+    if (j == n || s[j] == q) {
+        out[0] = j == n ? p[0] : a[0];
+        out[1] = j == n ? p[1] : a[1];
+        return;
+    }
+    double s0 = s[j], s1 = j + 1 < n ? s[j + 1] : L->total;
+    for (int c = 0; c < 2; c++) {
+        double slope = (b[c] - a[c]) / (s1 - s0), v = slope * (q - s0) + a[c];
+        if (isnan(v)) { /* np.interp's retry from the other end */
+            v = slope * (q - s1) + b[c];
+            if (isnan(v) && a[c] == b[c])
+                v = a[c];
+        }
+        out[c] = v;
+    }
+}
+
+/* The cross and dot products of the chords of arc length a behind and ahead of each point (whose signed
+ * angle, numpy's arctan2 of the two, is the chord angle theta(a)): cross into cross[0 .. n - 1], dot
+ * into dot[0 .. n - 1]. */
+static void chords(const Loop *L, double a, double *cross, double *dot)
+{
+    for (Py_ssize_t i = 0; i < L->n; i++) {
+        const double *p = L->p + 2 * i;
+        double back[2], ahead[2];
+        point_at(L, L->s[i] - a, back);
+        point_at(L, L->s[i] + a, ahead);
+        double ux = p[0] - back[0], uy = p[1] - back[1], vx = ahead[0] - p[0], vy = ahead[1] - p[1];
+        cross[i] = ux * vy - uy * vx;
+        dot[i] = (0.0 + ux * vx) + uy * vy; /* numpy's sum over a row starts at +0 */
+    }
+}
+
+/* Turn in degrees at every point: the smaller of |theta(a)| and the extrapolated |2 theta(a) -
+ * theta(2a)|, zero where they disagree in sign (beside a corner theta(2a) already sees it while theta(a)
+ * does not: the extrapolation alone would ring there). */
+static void strengths(const double *t1, const double *t2, Py_ssize_t n, double *out)
+{
+    for (Py_ssize_t i = 0; i < n; i++) {
+        double phi = 2.0 * t1[i] - t2[i], a = fabs(phi), b = fabs(t1[i]);
+        double smaller = isnan(a) || a < b ? a : b; /* np.minimum: NaN wins */
+        out[i] = (phi * t1[i] > 0 ? smaller : 0.0) * (180.0 / M_PI);
+    }
 }
 
 /* The points of the loop within arc length reach of point i (arclength.indices_near, then the exact
@@ -316,7 +382,8 @@ static Py_ssize_t candidates(Loop *L, const double *strength, double scale, doub
         if (strength[i] >= angle)
             cand[count++] = (Candidate){strength[i], i};
     qsort(cand, (size_t)count, sizeof(Candidate), stronger);
-    memset(blocked, 0, (size_t)n);
+    for (Py_ssize_t i = 0; i < n; i++)
+        blocked[i] = 0;
     double reach = 2.0 * scale, pair_angle = angle > PAIR_ANGLE ? angle : PAIR_ANGLE;
     for (Py_ssize_t c = 0; c < count; c++) {
         Py_ssize_t i = cand[c].index, found[2] = {i, -1};
@@ -353,59 +420,107 @@ static Py_ssize_t candidates(Loop *L, const double *strength, double scale, doub
     return taken;
 }
 
-static PyObject *py_corners(PyObject *Py_UNUSED(self), PyObject *args)
+/* The work arrays of a loop of n points, in one block (NULL when out of memory): Py_ssize_t near, order,
+ * idx, found (n each); Candidate (n); double d, u, at (n each), pts, work (2 n each), sums (6 (n + 1));
+ * char blocked (n). */
+static char *loop_work(Loop *L, Py_ssize_t **found, Candidate **cand, char **blocked)
 {
-    PyObject *pts_obj, *s_obj, *strength_obj, *out_obj;
-    Py_ssize_t n;
-    double total, scale, angle, tolerance;
-    if (!PyArg_ParseTuple(args, "OnOdOdddO", &pts_obj, &n, &s_obj, &total, &strength_obj, &scale, &angle,
-                          &tolerance, &out_obj))
-        return NULL;
-    if (n < 0)
-        return PyErr_Format(PyExc_ValueError, "n must be >= 0");
-    Py_buffer views[4]; /* points, s, strength, out */
-    if (get_doubles(pts_obj, &views[0], 2 * n, 0, "points") < 0)
-        return NULL;
-    if (get_doubles(s_obj, &views[1], n, 0, "s") < 0) {
-        release_all(views, 1);
-        return NULL;
-    }
-    if (get_doubles(strength_obj, &views[2], n, 0, "strength") < 0) {
-        release_all(views, 2);
-        return NULL;
-    }
-    if (get_int64s(out_obj, &views[3], n, 1, "out") < 0) {
-        release_all(views, 3);
-        return NULL;
-    }
-    /* the work arrays, one block: Py_ssize_t near, order, idx, found (n each); Candidate (n); double d, u,
-     * at (n each), pts, work (2 n each), sums (6 (n + 1)); char blocked (n) */
-    Py_ssize_t taken = 0, size = n > 0 ? n : 1;
+    Py_ssize_t size = L->n > 0 ? L->n : 1;
     size_t bytes = (size_t)size * (4 * sizeof(Py_ssize_t) + sizeof(Candidate) + 13 * sizeof(double) + 1) +
                    6 * sizeof(double);
     char *block = PyMem_Malloc(bytes);
+    if (block == NULL)
+        return NULL;
+    Py_ssize_t *ints = (Py_ssize_t *)block;
+    *found = ints + 3 * size;
+    *cand = (Candidate *)(ints + 4 * size);
+    double *reals = (double *)(*cand + size);
+    L->near = ints;
+    L->order = ints + size;
+    L->idx = ints + 2 * size;
+    L->d = reals;
+    L->u = reals + size;
+    L->at = reals + 2 * size;
+    L->pts = reals + 3 * size;
+    L->work = reals + 5 * size;
+    L->sums = reals + 7 * size;
+    *blocked = (char *)(reals + 13 * size + 6);
+    return block;
+}
+
+static PyObject *py_chords(PyObject *Py_UNUSED(self), PyObject *args)
+{
+    PyObject *objs[4]; /* points, s, out */
+    Py_ssize_t n;
+    double total, scale;
+    if (!PyArg_ParseTuple(args, "OnOddO", &objs[0], &n, &objs[1], &total, &scale, &objs[2]))
+        return NULL;
+    if (n < 0)
+        return PyErr_Format(PyExc_ValueError, "chords: n must be >= 0");
+    Py_buffer views[3];
+    Py_ssize_t sizes[3] = {2 * n, n, 4 * n};
+    const char *names[3] = {"points", "s", "out"};
+    for (int b = 0; b < 3; b++)
+        if (get_doubles(objs[b], &views[b], sizes[b], b == 2, names[b]) < 0) {
+            release_all(views, b);
+            return NULL;
+        }
+    Loop L = {.p = views[0].buf, .s = views[1].buf, .n = n, .total = total};
+    double *out = views[2].buf;
+    chords(&L, scale, out, out + 2 * n);
+    chords(&L, 2.0 * scale, out + n, out + 3 * n);
+    release_all(views, 3);
+    Py_RETURN_NONE;
+}
+
+static PyObject *py_corners(PyObject *Py_UNUSED(self), PyObject *args)
+{
+    PyObject *objs[5]; /* points, s, turns, strength, out */
+    Py_ssize_t n;
+    double total, scale, angle, tolerance;
+    if (!PyArg_ParseTuple(args, "OnOdOdddOO", &objs[0], &n, &objs[1], &total, &objs[2], &scale, &angle, &tolerance,
+                          &objs[3], &objs[4]))
+        return NULL;
+    if (n < 0)
+        return PyErr_Format(PyExc_ValueError, "corners: n must be >= 0");
+    Py_buffer views[5];
+    Py_ssize_t sizes[5] = {2 * n, n, 2 * n, n, n};
+    const char *names[5] = {"points", "s", "turns", "strength", "out"};
+    for (int b = 0; b < 5; b++)
+        if ((b == 4 ? get_int64s(objs[b], &views[b], n, 1, names[b])
+                    : get_doubles(objs[b], &views[b], sizes[b], b == 3, names[b])) < 0) {
+            release_all(views, b);
+            return NULL;
+        }
+    Loop L = {.p = views[0].buf, .s = views[1].buf, .n = n, .total = total};
+    Py_ssize_t *found, taken = 0;
+    Candidate *cand;
+    char *blocked, *block = loop_work(&L, &found, &cand, &blocked);
     if (block == NULL) {
-        release_all(views, 4);
+        release_all(views, 5);
         return PyErr_NoMemory();
     }
-    Py_ssize_t *ints = (Py_ssize_t *)block, *found = ints + 3 * size;
-    Candidate *cand = (Candidate *)(ints + 4 * size);
-    double *reals = (double *)(cand + size);
-    Loop L = {views[0].buf, views[1].buf, n, total, ints, ints + size, ints + 2 * size,
-              reals, reals + size, reals + 3 * size, reals + 5 * size, reals + 2 * size, reals + 7 * size};
-    char *blocked = (char *)(reals + 13 * size + 6);
-    taken = candidates(&L, views[2].buf, scale, angle, tolerance, found, blocked, cand);
+    double *strength = views[3].buf, *turns = views[2].buf;
+    if (total <= 4 * scale)
+        memset(strength, 0, (size_t)n * sizeof(double));
+    else
+        strengths(turns, turns + n, n, strength);
+    taken = candidates(&L, strength, scale, angle, tolerance, found, blocked, cand);
     for (Py_ssize_t t = 0; t < taken; t++)
-        ((int64_t *)views[3].buf)[t] = found[t];
+        ((int64_t *)views[4].buf)[t] = found[t];
     PyMem_Free(block);
-    release_all(views, 4);
+    release_all(views, 5);
     return PyLong_FromSsize_t(taken);
 }
 
 static PyMethodDef methods[] = {
+    {"chords", py_chords, METH_VARARGS,
+     "chords(points, n, s, total, scale, out): the cross and dot products of the chords at arc lengths scale "
+     "and 2 scale into out (2, 2, n): out[0] the crosses, out[1] the dots"},
     {"corners", py_corners, METH_VARARGS,
-     "corners(points, n, s, total, strength, scale, angle, tolerance, out) -> count: twoscale's corners, in "
-     "the order taken, written to out (int64, n)"},
+     "corners(points, n, s, total, turns, scale, angle, tolerance, strength, out) -> count: the strength at "
+     "every point from the chord angles turns (2, n) into strength (n); twoscale's corners, in the order "
+     "taken, into out (int64, n)"},
     {NULL, NULL, 0, NULL},
 };
 
