@@ -39,7 +39,8 @@ class Boundary:
 def polygon_area(points: np.ndarray) -> float:
     """Shoelace area of a closed polygon in the coordinates given."""
     x, y = points[:, 0], points[:, 1]
-    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
+    x1, y1 = np.concatenate((x[1:], x[:1])), np.concatenate((y[1:], y[:1]))  # the next point's (np.roll's)
+    return 0.5 * float(np.dot(x, y1) - np.dot(x1, y))
 
 
 def trace_boundaries(field: np.ndarray, min_points: int = 3, area: bool = False) -> list[Boundary]:
