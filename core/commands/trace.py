@@ -28,7 +28,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 from core.capture.options import FITTERS  # noqa: E402
 from core.errors import GlyphsmithError  # noqa: E402
-from core.io.atomic_file import atomic_path  # noqa: E402
+from core.io.atomic_file import write_text  # noqa: E402
 from core.parallel import interrupts_held, ordered_map  # noqa: E402
 from core.startup import imports_uncollected  # noqa: E402
 
@@ -82,8 +82,8 @@ def write_atomic(path: Path, data: str) -> None:
     """Write text through a temporary sibling (``core.io.atomic_file``): never a half-written file, and no
     temporary left behind by a Ctrl-C (held off from creating the temporary until it is moved)."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    with interrupts_held(), atomic_path(path) as tmp:
-        tmp.write_text(data, encoding="utf-8")
+    with interrupts_held():
+        write_text(path, data)
 
 
 class _Progress:

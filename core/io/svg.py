@@ -17,7 +17,7 @@ import uharfbuzz as hb
 from fontTools.pens.recordingPen import DecomposingRecordingPen
 from fontTools.pens.svgPathPen import SVGPathPen
 
-from core.io.atomic_file import atomic_path
+from core.io.atomic_file import write_text
 from core.io.export import compile_font
 from core.io.export.build import with_required_glyphs
 from core.io.export.outlines import ModelGlyphSet
@@ -116,5 +116,4 @@ def text_svg(font: Font, text: str, size: float | None = None) -> str:
 
 def write_svg(svg: str, path: str | os.PathLike) -> None:
     """Write an SVG document atomically (UTF-8)."""
-    with atomic_path(path) as tmp:
-        tmp.write_text(svg, encoding="utf-8")
+    write_text(path, svg)
