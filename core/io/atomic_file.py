@@ -3,10 +3,16 @@
 from __future__ import annotations
 
 import contextlib
+import itertools
 import os
-import tempfile
 from collections.abc import Iterator
 from pathlib import Path
+
+# tempfile.mkstemp's flags; its module is not used: it imports shutil, random, bz2 and lzma, ~3 ms of every
+# command's start-up
+_FLAGS = os.O_RDWR | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_CLOEXEC", 0)
+_FLAGS |= getattr(os, "O_BINARY", 0)
+_serial = itertools.count()
 
 
 @contextlib.contextmanager
@@ -17,7 +23,13 @@ def _sibling(path: str | os.PathLike) -> Iterator[tuple[int, str]]:
     The temp file lives in the same directory so ``os.replace`` is an atomic rename on one file system.
     """
     target = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+    while True:  # a name no other process or call uses; O_EXCL passes over one a killed process left
+        tmp = str(target.with_name(f".{target.name}.{os.getpid()}-{next(_serial)}.tmp"))
+        try:
+            fd = os.open(tmp, _FLAGS, 0o600)
+            break
+        except FileExistsError:
+            continue
     try:
         yield fd, tmp
         os.replace(tmp, target)
