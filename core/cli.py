@@ -45,7 +45,7 @@ def _dispatch(argv: list[str]) -> int:
             p = sub.add_parser(cmd, help=module.HELP, description=module.HELP)
             module.add_arguments(p)
             p.set_defaults(func=module.run)
-        else:
+        elif name not in SUBCOMMANDS:  # only a wrong name needs the others, to list them (each is ~0.4 ms)
             sub.add_parser(cmd)
     args = parser.parse_args(argv)
     try:
