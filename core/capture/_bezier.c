@@ -1,27 +1,11 @@
 /* Inner loops of the cubic fitter (core.capture.bezier_fit), in C: the pipeline calls them tens of times per
  * glyph on tens of points, where numpy's per-call overhead is most of the cost.
  *
- * Arrays come in through the buffer protocol as C-contiguous float64 (the Python side makes sure of that);
- * results go into buffers the caller allocated, so the module needs no numpy headers.
+ * Arrays come in and go out through the buffer protocol (_buffers.h).
  */
-#define PY_SSIZE_T_CLEAN
-#include <Python.h>
+#include "_buffers.h"
 #include <math.h>
 #include <stdlib.h>
-#include <string.h>
-
-/* A read-only (or writable) float64 buffer of at least n doubles. */
-static int get_doubles(PyObject *obj, Py_buffer *view, Py_ssize_t n, int writable, const char *what)
-{
-    if (PyObject_GetBuffer(obj, view, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT | (writable ? PyBUF_WRITABLE : 0)) < 0)
-        return -1;
-    if (view->format == NULL || strcmp(view->format, "d") != 0 || view->len < n * (Py_ssize_t)sizeof(double)) {
-        PyBuffer_Release(view);
-        PyErr_Format(PyExc_ValueError, "%s: expected at least %zd contiguous float64 values", what, n);
-        return -1;
-    }
-    return 0;
-}
 
 /* distances(poly, m, points, n, out): distance of each of n points (x, y pairs) to the open polyline of m
  * vertices. */
@@ -425,7 +409,7 @@ static double worst_distance(const double *ctrl, const double *pts, const double
 }
 
 /* fit_cubic(points, n, p0, p3, d0, d3, rounds, tolerance, axes, floor, control, t) -> (error, worst): see
- * bezier_fit.fit_cubic. points (n, 2); p0, p3 (x, y); d0, d3 unit (x, y) or None; axes (n, 2) or None, with
+ * bezier_fit.fit_cubic. points (n, 2); p0, p3 (x, y) sequences; d0, d3 unit (x, y) or None; axes (n, 2) or None, with
  * floor the least |cos| of an offset's angle to its axis; control (4, 2) and t (n) are filled in. */
 static PyObject *py_fit_cubic(PyObject *self, PyObject *args)
 {
@@ -437,9 +421,9 @@ static PyObject *py_fit_cubic(PyObject *self, PyObject *args)
                           &rounds, &tol, &axes_obj, &axis_floor, &ctrl_obj, &t_obj))
         return NULL;
     Ends e = {x3 - x0, y3 - y0, d0_obj != Py_None, d3_obj != Py_None, 0, 0, 0, 0, 0};
-    if (e.fixed0 && !PyArg_ParseTuple(d0_obj, "dd", &e.ax, &e.ay))
+    if (e.fixed0 && !PyArg_Parse(d0_obj, "(dd)", &e.ax, &e.ay))
         return NULL;
-    if (e.fixed3 && !PyArg_ParseTuple(d3_obj, "dd", &e.bx, &e.by))
+    if (e.fixed3 && !PyArg_Parse(d3_obj, "(dd)", &e.bx, &e.by))
         return NULL;
     e.chord = hypot(e.x3, e.y3);
     Py_buffer pb, cb, tb, ab = {0};

@@ -15,12 +15,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from core.capture import _corner, _spans
 from core.capture.arclength import cumulative_length, indices_near, points_at
 from core.capture.bezier_fit import AXIS_FLOOR, distances_to_curve, fit_cubic
 from core.capture.boundary import polygon_area
 from core.capture.conic_fit import circle_nodes, fit_circle, fit_conic_weight
 from core.capture.rational_fit import fit_rational
-from core.capture.small_fits import parabola, tls_line, tls_residual
+from core.capture.small_fits import parabola
 from core.capture.smooth import smooth_boundary
 
 SQRT_HALF = 0.5**0.5
@@ -144,27 +145,14 @@ def corner_meet(
 
     near_pts = raw[window]
 
-    def arm(dist: np.ndarray, limit: float) -> tuple[np.ndarray, np.ndarray] | None:
-        # skip the points the pixel grid cut off at both ends; a short edge keeps more of them
-        for skip in (near, 0.5 * near):
-            beyond = dist > skip
-            sel = beyond & (dist < min(far, limit - skip))
-            count = np.count_nonzero(sel)
-            if count >= 3:
-                break
-        # a straight arm reaches on while a line still fits it: a longer run of pixel steps gives its
-        # direction far better than the few steps next to the corner
-        reach, end = far, min(limit - skip, longest)
-        while count >= 3 and reach < end:
-            reach *= 1.5
-            longer = beyond & (dist < min(reach, end))
-            if tls_residual(near_pts[longer]) > 0.75 * settings.tolerance:
-                break
-            sel, count = longer, np.count_nonzero(longer)
-        return near_pts[sel]
+    def arm(dist: np.ndarray, limit: float) -> tuple[tuple[np.ndarray, np.ndarray] | None, float]:
+        # its line (None for fewer than two points) and how far its points stray from it (_corner.arm)
+        line = np.empty(4)
+        count, residual = _corner.arm(near_pts, dist, len(dist), near, far, limit, longest, reach_fit, line)
+        return ((line[:2], line[2:]) if count >= 2 else None), residual
 
-    pa, pb = arm(ahead, room[1]), arm(behind, room[0])
-    la, lb = tls_line(pa), tls_line(pb)
+    reach_fit = 0.75 * settings.tolerance  # a straight arm reaches on while a line fits it this well
+    (la, ra), (lb, rb) = arm(ahead, room[1]), arm(behind, room[0])
     if la is None or lb is None:
         return CornerMeet(i, room, None)
     q = _intersect(la[0], la[1], lb[0], lb[1])
@@ -174,7 +162,7 @@ def corner_meet(
         sa = (ahead > 0) & (ahead < min(far, room[1]))
         sb = (behind > 0) & (behind < min(far, room[0]))
         curves = near_pts[sa][np.argsort(ahead[sa])], near_pts[sb][np.argsort(-behind[sb])]
-        crotch = _crotch_meet(p, (pa, pb), (la, lb), curves, settings)
+        crotch = _crotch_meet(p, (ra, rb), (la, lb), curves, settings)
         if crotch is not None:
             q, end, side = crotch
             la, lb = ((end, la[1]), lb) if side == 0 else (la, (end, lb[1]))
@@ -186,25 +174,26 @@ def corner_meet(
 
 def _crotch_meet(
     p: np.ndarray,
-    arms: tuple[np.ndarray, np.ndarray],
+    strays: tuple[float, float],
     lines: tuple[tuple[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]],
     curves: tuple[np.ndarray, np.ndarray],
     settings: FitSettings,
 ) -> tuple[np.ndarray, np.ndarray, int] | None:
     """Where a concave corner's straight arm meets its curved one, an arch leaving its stem (a serif
     italic n, m, r): the arch's edge is too short and too curved for a line, so it is extrapolated as a
-    parabola to the stem's line. ``arms`` are the straight-arm points ahead and behind, ``lines`` their
-    lines, ``curves`` the points within one arm ahead and behind in the order of travel. Returns the meet,
-    a point on the curved arm near the corner (the end of its edge for the hold to the pixels) and which
-    side is curved (0 ahead, 1 behind); None where the two are not one straight and one gently curved arm
-    bulging out into the paper (a bracketed serif's fillet curves the other way and meets its stem
-    tangentially, without a tip)."""
-    straight = [tls_residual(a) <= CURVED_ARM * settings.tolerance for a in arms]
+    parabola to the stem's line. ``strays`` are how far the straight arms' points ahead and behind
+    lie from their ``lines`` at most, ``curves`` the points within one arm ahead and behind in the order of
+    travel. Returns the meet, a point on the curved arm near the corner (the end of its edge for the hold
+    to the pixels) and which side is curved (0 ahead, 1 behind); None where the two are not one straight
+    and one gently curved arm bulging out into the paper (a bracketed serif's fillet curves the other way
+    and meets its stem tangentially, without a tip)."""
+    straight = [r <= CURVED_ARM * settings.tolerance for r in strays]
     if straight[0] == straight[1]:
         return None
     side = 0 if straight[1] else 1
     pts = curves[side]
-    too_straight = tls_residual(pts) < CROTCH_BEND * settings.tolerance  # a line meets it well enough
+    # a line meets it well enough
+    too_straight = _corner.tls_residual(pts, len(pts)) < CROTCH_BEND * settings.tolerance
     if len(pts) < CROTCH_POINTS or too_straight or not _bulges_out(pts):
         return None
     line = lines[1 - side]
@@ -269,58 +258,18 @@ def place_corner(raw: np.ndarray, meet: CornerMeet, settings: FitSettings) -> np
     if not settings.hold_corners and math.hypot(*(q - p)) <= grid_cut(settings):
         return q
     # binary pixels: the corner may not move where its two edges would put a pixel centre beside it on the
-    # wrong side (a notch's last paper pixel inside the ink): it stops short, towards the detected point
-    ink, paper = _centres_beside(raw, meet.near)
-    centres = np.vstack([ink, paper])
-    want = np.repeat([1.0, -1.0], len(ink))  # ink on the left of travel, paper on the right
-    by_p = np.hypot(*(centres - p).T) < 1.5
-    for lam in (1.0, 0.75, 0.5, 0.25):
-        c = p + lam * (q - p)
-        local = by_p | (np.hypot(*(centres - c).T) < 1.5)
-        if _corner_keeps(meet.behind, c, meet.ahead, centres[local], want[local]):
-            return c
-    return p
-
-
-def _centres_beside(raw: np.ndarray, idx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The ink and the paper pixel centre either side of each boundary point idx (binary crossings: half a
-    pixel along the crossing axis; ink lies on the left of travel, as core.capture.boundary orients it)."""
-    n = len(raw)
-    pts = raw[idx]
-    travel = raw[(idx + 1) % n] - raw[(idx - 1) % n]
-    rows = _on_rows(pts)
-    half = np.empty((len(pts), 2))
-    half[:, 0] = 0.5 * rows
-    half[:, 1] = 0.5 * ~rows
-    # the axis component of the left of travel on screen (y down), (travel_y, -travel_x)
-    side = np.sign(np.where(rows, travel[:, 1], -travel[:, 0]))[:, None]
-    return pts + side * half, pts - side * half
-
-
-def _corner_keeps(a: np.ndarray, c: np.ndarray, b: np.ndarray, pts: np.ndarray, want: np.ndarray) -> bool:
-    """Does the path a -> c -> b keep each pixel centre on its side (``want`` +1: left of travel, the ink;
-    -1: right, the paper), each judged by the nearer of the path's two edges?"""
-    if len(pts) == 0:
-        return True
-    best = side = None
-    for u, v in ((a, c), (c, b)):
-        e = v - u
-        ll = max(float(e @ e), 1e-12)
-        w = pts - u
-        t = np.minimum(np.maximum((w @ e) / ll, 0.0), 1.0)
-        dist = np.hypot(*(w - t[:, None] * e).T)
-        # left of travel on screen (y down) is where e x w < 0
-        s = -np.sign(e[0] * w[:, 1] - e[1] * w[:, 0])
-        if best is None:
-            best, side = dist, s
-        else:
-            side = np.where(dist < best, s, side)
-    return not np.any(side * want < 0)
+    # wrong side (a notch's last paper pixel inside the ink): it stops short, towards the detected point, at
+    # the first of 1, 3/4, 1/2, 1/4 of the way that keeps the ink and the paper centre beside each point near
+    # the corner (half a pixel along its crossing axis) on the left and the right of the path behind ->
+    # corner -> ahead, each judged by the nearer edge where it lies within 1.5 px of either corner position
+    near = meet.near
+    lam = _corner.hold(raw, len(raw), near, len(near), p, q, meet.behind, meet.ahead)
+    return p + lam * (q - p) if lam > 0 else p
 
 
 def corner_meets(points: np.ndarray, corners: np.ndarray, settings: FitSettings) -> dict[int, CornerMeet]:
     """Where the arms of each corner (indices ascending) meet, by boundary index."""
-    raw = np.asarray(points, float)
+    raw = np.ascontiguousarray(points, float)  # the C loops read it as a buffer
     s, total = cumulative_length(raw)
     rooms = corner_room(s, total, corners)
     pairs = zip(corners, rooms, strict=True)
@@ -416,17 +365,14 @@ def extremum_position(raw: np.ndarray, s: np.ndarray, total: float, i: int, tang
 
 
 def _line_fits(pts: np.ndarray, p0: np.ndarray, p3: np.ndarray, tol: float, along_axes: bool = False) -> bool:
-    """Do the points lie within tol of the chord p0-p3 (measured along their crossing axes if asked)?"""
+    """Do the points lie within tol of the chord p0-p3 (measured along their crossing axes if asked)? A
+    closed loop from a node back to itself is never a line."""
     if len(pts) == 0:
         return True
-    d = _unit(p3 - p0)
-    if d is None:  # a closed loop from a node back to itself is never a line
-        return False
-    w = pts - p0
-    off = np.abs(w[:, 0] * d[1] - w[:, 1] * d[0])
-    if along_axes:
-        off = off / _axis_divisor(pts, d)
-    return float(np.maximum.reduce(off)) <= tol
+    pts = np.ascontiguousarray(pts, float)
+    ends = (float(p0[0]), float(p0[1])), (float(p3[0]), float(p3[1]))
+    off = _spans.chord_offset(pts, len(pts), *ends, along_axes, AXIS_FLOOR)
+    return 0.0 <= off <= tol
 
 
 def fit_span(
@@ -526,33 +472,35 @@ def _vertex_split(pts, p0, p3, d0, d3, settings, smooth_start, depth, m) -> list
     )
 
 
-def _end_tangents(piece: Piece, end: np.ndarray) -> tuple[np.ndarray | None, np.ndarray | None]:
+Unit = tuple[float, float]  # a unit vector as plain floats
+
+
+def _direction(a: list[float], b: list[float]) -> Unit | None:
+    """Unit vector from a to b, None where they (nearly) coincide (plain floats: a few per piece)."""
+    x, y = b[0] - a[0], b[1] - a[1]
+    n = math.hypot(x, y)
+    return (x / n, y / n) if n > 1e-9 else None
+
+
+def _end_tangents(piece: Piece, end: np.ndarray) -> tuple[Unit | None, Unit | None]:
     """Directions of travel at the start and the end of a piece."""
-    ctrl = [piece.start, *piece.handles, end]
-    out = None
-    for a in ctrl[1:]:
-        out = _unit(a - piece.start)
-        if out is not None:
-            break
-    back = None
-    for a in reversed(ctrl[:-1]):
-        back = _unit(end - a)
-        if back is not None:
-            break
+    ctrl = [c.tolist() for c in (piece.start, *piece.handles, end)]
+    out = next((t for a in ctrl[1:] if (t := _direction(ctrl[0], a)) is not None), None)
+    back = next((t for a in reversed(ctrl[:-1]) if (t := _direction(a, ctrl[-1])) is not None), None)
     return out, back
 
 
 def corner_turns(pieces: list[Piece]) -> list[float]:
     """Turn in degrees at the start node of every piece, from the fitted tangents either side."""
+    ends = [_end_tangents(p, pieces[(k + 1) % len(pieces)].start) for k, p in enumerate(pieces)]
     turns = []
-    for k, p in enumerate(pieces):
-        prev = pieces[k - 1]
-        _, t_in = _end_tangents(prev, p.start)
-        t_out, _ = _end_tangents(p, pieces[(k + 1) % len(pieces)].start)
+    for k in range(len(pieces)):
+        t_in, t_out = ends[k - 1][1], ends[k][0]
         if t_in is None or t_out is None:
             turns.append(0.0)
             continue
-        turns.append(float(np.degrees(np.arccos(np.clip(np.dot(t_in, t_out), -1.0, 1.0)))))
+        cos = t_in[0] * t_out[0] + t_in[1] * t_out[1]
+        turns.append(math.degrees(math.acos(min(max(cos, -1.0), 1.0))))
     return turns
 
 
@@ -584,7 +532,7 @@ def _fit_boundary(
     points: np.ndarray, corners: np.ndarray, settings: FitSettings, meets: dict[int, CornerMeet]
 ) -> tuple[list[Piece], list[int]]:
     """Pieces and the boundary index each piece starts at."""
-    raw = np.asarray(points, float)
+    raw = np.ascontiguousarray(points, float)  # the C loops read it as a buffer
     n = len(raw)
     s_raw, total_raw = cumulative_length(raw)
     if len(corners) == 0 and settings.conics:
@@ -598,6 +546,7 @@ def _fit_boundary(
     sm = smooth_boundary(raw, corners, settings.smooth_passes)
     s, total = cumulative_length(sm)
     h = max(1.0, settings.scale)
+    cut = 0.8 if settings.tolerance >= 0.3 else 0.3  # skip points the pixel grid cut off at a corner
     # nodes: (index, position, tangent or None)
     nodes: list[tuple[int, np.ndarray, np.ndarray | None]] = []
     if len(corners):
@@ -611,15 +560,12 @@ def _fit_boundary(
         for k, i in enumerate(corners):
             nodes.append((int(i), cpos[k], None))
             j = int(corners[(k + 1) % len(corners)])
-            run = np.arange(i, j + (n if j <= i else 0) + 1) % n
-            inner = raw[run[1:-1]]
-            cut = 0.8 if settings.tolerance >= 0.3 else 0.3
-            far = (np.hypot(*(inner - cpos[k]).T) > cut) & (
-                np.hypot(*(inner - cpos[(k + 1) % len(corners)]).T) > cut
-            )
+            stop = j + (n if j <= i else 0)
             ends = cpos[k], cpos[(k + 1) % len(corners)]
-            if _line_fits(inner[far], *ends, span_tolerance(settings), settings.axis_tolerance is not None):
+            inner, _ = _span_points(raw, None, i + 1, stop, ends[0], cut, ends[1], cut)
+            if _line_fits(inner, *ends, span_tolerance(settings), settings.axis_tolerance is not None):
                 continue  # a straight run between two corners: one line, no extrema inside
+            run = np.arange(i, stop + 1) % n
             nodes += [
                 (m, extremum_position(raw, s_raw, total_raw, m, d, 2 * h), d)
                 for m, d in run_extrema(sm, s, total, run, h)
@@ -639,19 +585,28 @@ def _fit_boundary(
     starts: list[int] = []
     for k, (i, p0, d0) in enumerate(nodes):
         j, p3, d3 = nodes[(k + 1) % len(nodes)]
-        span = (
-            (np.arange(i + 1, j + (n if j <= i else 0)) % n)
-            if len(nodes) > 1
-            else np.arange(i + 1, i + n) % n
-        )
-        pts, spts = raw[span], sm[span]
-        keep = np.ones(len(pts), bool)
-        cut = 0.8 if settings.tolerance >= 0.3 else 0.3  # skip points the pixel grid cut off at a corner
-        if d0 is None and len(pts):
-            keep &= np.hypot(*(pts - p0).T) > cut
-        if d3 is None and len(pts):
-            keep &= np.hypot(*(pts - p3).T) > cut
-        new = fit_span(pts[keep], p0, p3, d0, d3, settings, d0 is not None, 0, spts[keep])
+        stop = j + (n if j <= i else 0) if len(nodes) > 1 else i + n
+        cuts = (cut if d0 is None else -1.0), (cut if d3 is None else -1.0)  # only next to a corner
+        pts, spts = _span_points(raw, sm, i + 1, stop, p0, cuts[0], p3, cuts[1])
+        new = fit_span(pts, p0, p3, d0, d3, settings, d0 is not None, 0, spts)
         pieces += new
         starts += [i] * len(new)
     return pieces, starts
+
+
+def _span_points(
+    raw: np.ndarray,
+    sm: np.ndarray | None,
+    start: int,
+    stop: int,
+    p0: np.ndarray,
+    cut0: float,
+    p3: np.ndarray,
+    cut3: float,
+) -> tuple[np.ndarray, np.ndarray | None]:
+    """The boundary points start .. stop - 1 (indices wrap) farther than cut0 from node p0 and cut3 from p3
+    (a negative cut keeps them all), and the same points of the smoothed boundary ``sm`` if given."""
+    m = max(stop - start, 0)
+    pts, spts = np.empty((m, 2)), (None if sm is None else np.empty((m, 2)))
+    kept = _corner.span_points(raw, sm, len(raw), start, stop, p0, cut0, p3, cut3, pts, spts)
+    return pts[:kept], (None if spts is None else spts[:kept])

@@ -3,55 +3,14 @@
 numpy.linalg's SVD-based solvers cost tens of microseconds a call whatever the size; these fits are a few
 sums: a total least-squares line from the eigen-decomposition of the 2 x 2 scatter matrix, a parabola from
 its 3 x 3 normal equations solved by cofactors (abscissae scaled to [-1, 1] first, which keeps them well
-conditioned).
+conditioned). The total least-squares line (its direction, the points' rms and largest distance from it),
+which corner detection and refinement ask for in their inner loops, is in C only (_small_fits.h, by the
+same method, beside a C copy of this parabola for the loops that need one there).
 """
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
-
-
-def _scatter(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, float, float]:
-    """Centroid, the offsets x and y from it, and the entries (xx, xy, yy) of the scatter matrix about it."""
-    c = np.add.reduce(pts, axis=0) / len(pts)  # the mean (np.mean's own arithmetic, without its overhead)
-    cx, cy = c.tolist()
-    dx, dy = pts[:, 0] - cx, pts[:, 1] - cy
-    return c, dx, dy, float(dx @ dx), float(dx @ dy), float(dy @ dy)
-
-
-def _direction(a: float, b: float, d: float) -> tuple[float, float]:
-    """Unit eigenvector of the larger eigenvalue of the symmetric [[a b] [b d]]."""
-    big = 0.5 * (a + d) + math.hypot(0.5 * (a - d), b)
-    # from whichever row of (S - big I) is the better conditioned
-    v = (big - d, b) if a >= d else (b, big - a)
-    n = math.hypot(*v)
-    return (v[0] / n, v[1] / n) if n > 0 else (1.0, 0.0)
-
-
-def tls_line(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
-    """Total least-squares line (centroid, unit direction) of at least two points."""
-    if len(pts) < 2:
-        return None
-    c, _, _, a, b, d = _scatter(pts)
-    return c, np.array(_direction(a, b, d))
-
-
-def tls_residual(pts: np.ndarray) -> float:
-    """Largest distance of the points from their total least-squares line (0 for fewer than two)."""
-    if len(pts) < 2:
-        return 0.0
-    _, dx, dy, a, b, d = _scatter(pts)
-    ux, uy = _direction(a, b, d)
-    return float(np.maximum.reduce(np.abs(dx * uy - dy * ux)))
-
-
-def line_rms(pts: np.ndarray) -> float:
-    """Root-mean-square distance of the points to their total least-squares line."""
-    _, _, _, a, b, d = _scatter(pts)
-    small = max(0.5 * (a + d) - math.hypot(0.5 * (a - d), b), 0.0)  # the smaller eigenvalue
-    return math.sqrt(small / len(pts))
 
 
 def parabola(u: np.ndarray, values: np.ndarray) -> np.ndarray:
