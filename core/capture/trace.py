@@ -46,10 +46,15 @@ def _length(b: Boundary) -> float:
     return float(np.hypot(*np.diff(np.vstack([b.points, b.points[:1]]), axis=0).T).sum())
 
 
-def feature_scale(boundaries: list[Boundary]) -> float:
-    """Arm length for corner detection: a third of the mean stroke width (2 area / perimeter), >= 2.4 px."""
+def _total_length(boundaries: list[Boundary]) -> float:
+    return sum(_length(b) for b in boundaries)
+
+
+def feature_scale(boundaries: list[Boundary], length: float | None = None) -> float:
+    """Arm length for corner detection: a third of the mean stroke width (2 area / perimeter), >= 2.4 px;
+    ``length`` is the boundaries' total length if the caller has it."""
     area = sum(abs(b.area) for b in boundaries if not b.hole) - sum(abs(b.area) for b in boundaries if b.hole)
-    length = sum(_length(b) for b in boundaries)
+    length = _total_length(boundaries) if length is None else length
     stroke = 2.0 * area / length if length > 0 else 0.0
     return float(np.clip(stroke / 3.0, 2.4, 16.0))
 
@@ -58,11 +63,14 @@ def rough(
     boundaries: list[Boundary],
     options: CaptureOptions = DEFAULT_OPTIONS,
     found: dict[int, np.ndarray] | None = None,
+    scale: float | None = None,
+    length: float | None = None,
 ) -> bool:
     """Whether a binary image's edge was quantised twice (ROUGH_NOTCHES, CORNER_NOTCH). ``found``, if given,
     receives the corners detected on the clean assumption, by boundary index (detect_all reuses them when
-    that assumption holds)."""
-    length = sum(_length(b) for b in boundaries)
+    that assumption holds); ``scale`` and ``length`` are their feature_scale and total length if the caller
+    has them."""
+    length = _total_length(boundaries) if length is None else length
     clean = None
     count = 0
     for k, b in enumerate(boundaries):
@@ -70,7 +78,8 @@ def rough(
         if not len(at):
             continue
         if clean is None:
-            clean = _settings(boundaries, BINARY_TOLERANCE, BINARY_AXIS_TOLERANCE, False, options)
+            scale = feature_scale(boundaries, length) if scale is None else scale
+            clean = _settings(scale, BINARY_TOLERANCE, BINARY_AXIS_TOLERANCE, False, options)
         idx = detect(b.points, clean, options)
         if found is not None:
             found[k] = idx
@@ -90,23 +99,25 @@ def settings_for(
 ) -> FitSettings:
     """The fit settings for these boundaries; ``found`` as for rough."""
     axis_tol = None  # clean binary pixels only: each crossing then stands for one exact 1-px interval
+    length = _total_length(boundaries)
+    scale = feature_scale(boundaries, length)
     if options.tolerance is not None:
         tol = options.tolerance
     elif graded:
         tol = GRADED_TOLERANCE
-    elif rough(boundaries, options, found):
+    elif rough(boundaries, options, found, scale, length):
         tol = ROUGH_TOLERANCE
     else:
         tol, axis_tol = BINARY_TOLERANCE, BINARY_AXIS_TOLERANCE
-    return _settings(boundaries, tol, axis_tol, graded, options)
+    return _settings(scale, tol, axis_tol, graded, options)
 
 
 def _settings(
-    boundaries: list[Boundary], tol: float, axis_tol: float | None, graded: bool, options: CaptureOptions
+    scale: float, tol: float, axis_tol: float | None, graded: bool, options: CaptureOptions
 ) -> FitSettings:
     return FitSettings(
         tolerance=tol,
-        scale=feature_scale(boundaries),
+        scale=scale,
         smooth_passes=2 if graded else 8,
         newton_rounds=options.max_newton_rounds,
         conics=options.conics,
