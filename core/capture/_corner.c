@@ -64,21 +64,25 @@ static Py_ssize_t straight_arm(const double *pts, const double *dist, Py_ssize_t
  * the neighbouring corner (room_behind, room_ahead: an arm stops short of it, so the two corners of a serif or a
  * bar end each get their own edge, not the turn beyond it). Fills lines (the arm ahead's line, then behind's,
  * each centroid x, y, direction x, y), residuals (how far each arm's points lie from its line at most) and
- * close with the indices of the points within `far` of the corner either way (ascending); returns how many
- * points each arm has (a line needs two) and how many are close. */
+ * close with the indices of the points within `far` of the corner either way (ascending), and where both arms
+ * have a line, meet with where the lines cross; returns how many points each arm has (a line needs two), how
+ * many are close, whether the lines cross (not within ~12 deg of parallel, where no meeting point is
+ * reliable) and whether the corner is concave (a right turn on screen, y down: away from the ink on the
+ * left). */
 typedef struct {
     Py_ssize_t ahead, behind, close;
+    int crossing, concave;
 } ArmCounts;
 
 static ArmCounts corner_arms(const double *raw, const double *s, Py_ssize_t n, double total, Py_ssize_t i,
                              double near, double far, double longest, double room_behind, double room_ahead,
                              double max_residual, Py_ssize_t *work, double *fwork, double *lines,
-                             double *residuals, int64_t *close)
+                             double *residuals, int64_t *close, double *meet)
 {
     Py_ssize_t *window = work, *sel = work + n, *longer = work + 2 * n;
     double *pts = fwork, *ahead = fwork + 2 * n, *behind = fwork + 3 * n;
     Py_ssize_t m = loop_window(s, n, total, i, longest, window);
-    ArmCounts c = {0, 0, 0};
+    ArmCounts c = {0, 0, 0, 0, 0};
     for (Py_ssize_t k = 0; k < m; k++) {
         Py_ssize_t w = window[k];
         double d = s[w] - s[i];
@@ -93,33 +97,46 @@ static ArmCounts corner_arms(const double *raw, const double *s, Py_ssize_t n, d
                            &residuals[0]);
     c.behind = straight_arm(pts, behind, m, near, far, room_behind, longest, max_residual, sel, longer, lines + 4,
                             &residuals[1]);
+    if (c.ahead < 2 || c.behind < 2)
+        return c;
+    const double *ca = lines, *da = lines + 2, *cb = lines + 4, *db = lines + 6, *p = raw + 2 * i;
+    double cross = da[0] * db[1] - da[1] * db[0];
+    if (!(fabs(cross) < 0.2)) {
+        double wx = cb[0] - ca[0], wy = cb[1] - ca[1];
+        double t = (wx * db[1] - wy * db[0]) / cross;
+        meet[0] = ca[0] + t * da[0];
+        meet[1] = ca[1] + t * da[1];
+        c.crossing = 1;
+    }
+    double ux = p[0] - cb[0], uy = p[1] - cb[1], vx = ca[0] - p[0], vy = ca[1] - p[1];
+    c.concave = ux * vy - uy * vx > 0;
     return c;
 }
 
 static PyObject *py_corner_arms(PyObject *self, PyObject *args)
 {
-    PyObject *raw_obj, *s_obj, *lines_obj, *res_obj, *close_obj;
+    PyObject *raw_obj, *s_obj, *lines_obj, *res_obj, *close_obj, *meet_obj;
     Py_ssize_t n, i;
     double total, near, far, longest, room_behind, room_ahead, max_residual;
-    if (!PyArg_ParseTuple(args, "OOndnddddddOOO", &raw_obj, &s_obj, &n, &total, &i, &near, &far, &longest,
-                          &room_behind, &room_ahead, &max_residual, &lines_obj, &res_obj, &close_obj))
+    if (!PyArg_ParseTuple(args, "OOndnddddddOOOO", &raw_obj, &s_obj, &n, &total, &i, &near, &far, &longest,
+                          &room_behind, &room_ahead, &max_residual, &lines_obj, &res_obj, &close_obj, &meet_obj))
         return NULL;
     if (i < 0 || i >= n) {
         PyErr_Format(PyExc_ValueError, "corner_arms: corner %zd outside [0, %zd)", i, n);
         return NULL;
     }
-    PyObject *objs[] = {raw_obj, s_obj, lines_obj, res_obj};
-    Py_ssize_t sizes[] = {2 * n, n, 8, 2};
-    const char *names[] = {"raw", "s", "lines", "residuals"};
-    Py_buffer v[5];
-    for (int b = 0; b < 4; b++) {
+    PyObject *objs[] = {raw_obj, s_obj, lines_obj, res_obj, meet_obj};
+    Py_ssize_t sizes[] = {2 * n, n, 8, 2, 2};
+    const char *names[] = {"raw", "s", "lines", "residuals", "meet"};
+    Py_buffer v[6];
+    for (int b = 0; b < 5; b++) {
         if (get_doubles(objs[b], &v[b], sizes[b], b >= 2, names[b]) < 0) {
             release_all(v, b);
             return NULL;
         }
     }
-    if (get_int64s(close_obj, &v[4], n, 1, "close") < 0) {
-        release_all(v, 4);
+    if (get_int64s(close_obj, &v[5], n, 1, "close") < 0) {
+        release_all(v, 5);
         return NULL;
     }
     Py_ssize_t *work = PyMem_Malloc((3 * n + 1) * sizeof(Py_ssize_t));
@@ -129,12 +146,13 @@ static PyObject *py_corner_arms(PyObject *self, PyObject *args)
         PyErr_NoMemory();
     } else {
         ArmCounts c = corner_arms(v[0].buf, v[1].buf, n, total, i, near, far, longest, room_behind, room_ahead,
-                                  max_residual, work, fwork, v[2].buf, v[3].buf, v[4].buf);
-        out = Py_BuildValue("nnn", c.ahead, c.behind, c.close);
+                                  max_residual, work, fwork, v[2].buf, v[3].buf, v[5].buf, v[4].buf);
+        out = Py_BuildValue("nnnOO", c.ahead, c.behind, c.close, c.crossing ? Py_True : Py_False,
+                            c.concave ? Py_True : Py_False);
     }
     PyMem_Free(work);
     PyMem_Free(fwork);
-    release_all(v, 5);
+    release_all(v, 6);
     return out;
 }
 
@@ -518,7 +536,8 @@ static PyObject *py_extremum_position(PyObject *self, PyObject *args)
 static PyMethodDef methods[] = {
     {"corner_arms", py_corner_arms, METH_VARARGS,
      "corner_arms(raw, s, n, total, i, near, far, longest, room_behind, room_ahead, max_residual, lines, "
-     "residuals, close) -> (ahead, behind, close): the straight arms of corner i"},
+     "residuals, close, meet) -> (ahead, behind, close, crossing, concave): the straight arms of corner i and "
+     "where they meet"},
     {"tls_residual", py_tls_residual, METH_VARARGS,
      "tls_residual(points, n): largest distance of the points from their total least-squares line"},
     {"hold", py_hold, METH_VARARGS,

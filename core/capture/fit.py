@@ -95,15 +95,6 @@ def _on_rows(pts: np.ndarray) -> np.ndarray:
     return np.abs(np.mod(pts[:, 1], 1.0) - 0.5) < 1e-6
 
 
-def _intersect(c1, d1, c2, d2) -> np.ndarray | None:
-    cross = d1[0] * d2[1] - d1[1] * d2[0]
-    if abs(cross) < 0.2:  # nearly parallel arms (< ~12 deg apart): no reliable meeting point
-        return None
-    w = c2 - c1
-    t = (w[0] * d2[1] - w[1] * d2[0]) / cross
-    return c1 + t * d1
-
-
 @dataclass(frozen=True, slots=True)
 class CornerMeet:
     """Where the straight arms either side of a detected corner meet, before any hold to the pixels: what
@@ -141,19 +132,17 @@ def corner_meet(
     # each arm skips the points the pixel grid cut off next to the corner (``near``; half that where a short
     # edge leaves fewer than three) and reaches ``far``, then on in steps while a line still fits it within
     # 0.75 tolerance: a longer run of pixel steps gives its direction far better than the few steps next to
-    # the corner (_corner.corner_arms)
-    lines, strays, close = np.empty(8), np.empty(2), np.empty(len(raw), np.int64)
+    # the corner. Their lines meet unless within ~12 deg of parallel (_corner.corner_arms)
+    lines, strays, close, meet = np.empty(8), np.empty(2), np.empty(len(raw), np.int64), np.empty(2)
     reach_fit = 0.75 * settings.tolerance
-    counts = _corner.corner_arms(
-        raw, s, len(raw), total, i, near, far, longest, *room, reach_fit, lines, strays, close
+    on_ahead, on_behind, count, crossing, concave = _corner.corner_arms(
+        raw, s, len(raw), total, i, near, far, longest, *room, reach_fit, lines, strays, close, meet
     )
-    if counts[0] < 2 or counts[1] < 2:  # too few points for a line
+    if on_ahead < 2 or on_behind < 2:  # too few points for a line
         return CornerMeet(i, room, None)
     la, lb = (lines[:2], lines[2:4]), (lines[4:6], lines[6:])
-    close = close[: counts[2]]  # the points within ``far`` of the corner either way
-    q = _intersect(la[0], la[1], lb[0], lb[1])
-    u, v = p - lb[0], la[0] - p
-    concave = u[0] * v[1] - u[1] * v[0] > 0  # a right turn on screen (y down): away from the ink on the left
+    close = close[:count]  # the points within ``far`` of the corner either way
+    q = meet if crossing else None
     if concave and far <= CROTCH_ARM:
         d = s[close] - s[i]
         ahead, behind, pts = np.mod(d, total), np.mod(-d, total), raw[close]
