@@ -8,20 +8,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from core.capture import _smooth
+
 
 def smooth_boundary(points: np.ndarray, corners: np.ndarray, passes: int) -> np.ndarray:
-    """The closed boundary after ``passes`` passes of the (1/4, 1/2, 1/4) filter, corners fixed."""
-    p = np.asarray(points, float).copy()
+    """The closed boundary after ``passes`` passes of the (1/4, 1/2, 1/4) filter, corners fixed (_smooth)."""
+    p = np.array(points, float, order="C")  # a copy, smoothed in place
     if passes <= 0 or len(p) < 3:
         return p
-    fixed = np.zeros(len(p), bool)
-    fixed[np.asarray(corners, int)] = True
-    keep = p[fixed]
-    around = np.empty_like(p)  # p[i - 1] + p[i + 1], wrapping
-    for _ in range(passes):
-        np.add(p[:-2], p[2:], out=around[1:-1])
-        np.add(p[-1], p[1], out=around[0])
-        np.add(p[-2], p[0], out=around[-1])
-        p = 0.5 * p + 0.25 * around
-        p[fixed] = keep
+    fixed = np.ascontiguousarray(corners, np.int64)
+    _smooth.smooth(p, len(p), fixed, len(fixed), passes)
     return p
