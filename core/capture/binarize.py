@@ -16,8 +16,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from core.capture.median import median
 from core.capture.options import DEFAULT_OPTIONS, CaptureOptions
+from core.capture.quantiles import median, percentile
 
 UNEVEN_LIGHT = (
     0.2  # paper-level spread (5th-75th percentile: glyph edge pixels stay above) for "auto" to go local
@@ -92,7 +92,7 @@ def level_field(dark: np.ndarray, options: CaptureOptions) -> tuple[np.ndarray, 
     uneven = (
         paper_values.size > 0
         and paper_values.min() != paper_values.max()  # even paper (a binary image) has no spread to measure
-        and float(np.percentile(paper_values, 75) - np.percentile(paper_values, 5)) > UNEVEN_LIGHT
+        and float(percentile(paper_values, 75) - percentile(paper_values, 5)) > UNEVEN_LIGHT
     )
     if (method == "adaptive" or uneven) and min(dark.shape) >= 16:
         light = 1.0 - dark

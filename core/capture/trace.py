@@ -16,9 +16,9 @@ from core.capture.corners import detect_corners
 from core.capture.fit import CornerMeet, FitSettings, Piece, corner_meets, fit_boundary
 from core.capture.g2 import harmonise
 from core.capture.load import load_image
-from core.capture.median import median
 from core.capture.options import DEFAULT_OPTIONS, FITTERS, CaptureOptions
 from core.capture.place import place_contours
+from core.capture.quantiles import median
 from core.capture.structure import clean_pieces, pieces_to_contour
 from core.model import Contour, Glyph
 
