@@ -8,6 +8,7 @@ areas may register their own detectors beside them.
 
 import inspect
 from collections.abc import Callable
+from functools import cache
 
 from core.capture.corners.base import Corners, as_boundary
 from core.capture.corners.bt87 import bt87
@@ -46,13 +47,20 @@ def detect_corners(points, method: str = "sam06", closed: bool = True, **params)
     boundary = as_boundary(points)
     if len(boundary) < 3:
         return Corners()
-    accepted = set(inspect.signature(detector).parameters) - {"points", "closed"}
+    accepted = _parameters(detector)
     unknown = set(params) - accepted
     if unknown:
         raise ValueError(
             f"{method} has no parameter {', '.join(sorted(unknown))}; it takes {', '.join(sorted(accepted))}"
         )
     return detector(boundary, closed=closed, **params)
+
+
+@cache
+def _parameters(detector: Callable[..., Corners]) -> frozenset[str]:
+    """The keyword parameters a detector takes (inspect.signature costs 25 us, and the pipeline asks for
+    every boundary of every glyph)."""
+    return frozenset(inspect.signature(detector).parameters) - {"points", "closed"}
 
 
 __all__ = ["BOOK_DETECTORS", "DETECTORS", "Corners", "detect_corners"]
