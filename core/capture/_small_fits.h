@@ -168,7 +168,7 @@ static inline double small_hypot(double x, double y)
 /* numpy's floating remainder (np.mod): the sign of the divisor. */
 static inline double small_mod(double a, double b)
 {
-    double m = fmod(a, b);
+    double m = fabs(a) < fabs(b) ? a : fmod(a, b); /* fmod is exact: a itself when |a| < |b| */
     if (m != 0.0) {
         if ((b < 0) != (m < 0))
             m += b;

@@ -43,8 +43,9 @@ static Py_ssize_t search(const double *s, Py_ssize_t n, double v, int right)
 }
 
 /* The point of the closed polygon at arc length q (any real value; it wraps), as arclength.points_at has
- * it: numpy's remainder, then np.interp over the arc lengths with the first point again at the end. */
-static void point_at(const Loop *L, double q, double *out)
+ * it: numpy's remainder, then np.interp over the arc lengths with the first point again at the end.
+ * *knot is where the last query's interval started: queries at rising arc lengths walk on from it. */
+static void point_at(const Loop *L, double q, double *out, Py_ssize_t *knot)
 {
     const double *s = L->s, *p = L->p;
     Py_ssize_t n = L->n;
@@ -53,17 +54,28 @@ static void point_at(const Loop *L, double q, double *out)
         out[0] = out[1] = q;
         return;
     }
-    /* the last knot j of s[0 .. n - 1], total at or below q: np.interp's interval */
-    Py_ssize_t j = q >= L->total ? n : search(s, n, q, 1) - 1;
+    if (q >= L->total) { /* the closing knot */
+        out[0] = p[0];
+        out[1] = p[1];
+        return;
+    }
+    /* np.interp's interval: the last knot j of s[0 .. n - 1] at or below q */
+    Py_ssize_t j = *knot;
+    if (j < n && s[j] <= q)
+        while (j + 1 < n && s[j + 1] <= q)
+            j++;
+    else
+        j = search(s, n, q, 1) - 1;
     if (j < 0) { /* below the first knot: np.interp's left value */
         out[0] = p[0];
         out[1] = p[1];
         return;
     }
+    *knot = j;
     const double *a = p + 2 * j, *b = p + 2 * (j + 1 < n ? j + 1 : 0);
-    if (j == n || s[j] == q) {
-        out[0] = j == n ? p[0] : a[0];
-        out[1] = j == n ? p[1] : a[1];
+    if (s[j] == q) {
+        out[0] = a[0];
+        out[1] = a[1];
         return;
     }
     double s0 = s[j], s1 = j + 1 < n ? s[j + 1] : L->total;
@@ -83,11 +95,12 @@ static void point_at(const Loop *L, double q, double *out)
  * into dot[0 .. n - 1]. */
 static void chords(const Loop *L, double a, double *cross, double *dot)
 {
+    Py_ssize_t behind = 0, ahead_knot = 0;
     for (Py_ssize_t i = 0; i < L->n; i++) {
         const double *p = L->p + 2 * i;
         double back[2], ahead[2];
-        point_at(L, L->s[i] - a, back);
-        point_at(L, L->s[i] + a, ahead);
+        point_at(L, L->s[i] - a, back, &behind);
+        point_at(L, L->s[i] + a, ahead, &ahead_knot);
         double ux = p[0] - back[0], uy = p[1] - back[1], vx = ahead[0] - p[0], vy = ahead[1] - p[1];
         cross[i] = ux * vy - uy * vx;
         dot[i] = (0.0 + ux * vx) + uy * vy; /* numpy's sum over a row starts at +0 */
@@ -106,20 +119,32 @@ static void strengths(const double *t1, const double *t2, Py_ssize_t n, double *
     }
 }
 
-/* The points of the loop within arc length reach of point i (arclength.indices_near, then the exact
- * test): their indices (ascending) in L->near and signed arc lengths from i in L->d; returns the count. */
-static Py_ssize_t within(Loop *L, Py_ssize_t i, double reach)
+/* Index ranges [ranges[r][0], ranges[r][1]) (ascending, r = 0 .. 2) of the loop's points within about reach
+ * of point i along it, as arclength.indices_near finds them: every point within reach and perhaps a few
+ * just beyond (the caller applies its own test). */
+static void indices_near(const Loop *L, Py_ssize_t i, double reach, Py_ssize_t ranges[3][2])
 {
     const double *s = L->s;
-    Py_ssize_t n = L->n, m = 0;
-    double lo_s = s[i] - reach - 1.0, hi_s = s[i] + reach + 1.0, half = 0.5 * L->total;
-    Py_ssize_t ranges[3][2] = {{0, 0}, {0, n}, {n, n}};
+    Py_ssize_t n = L->n;
+    double lo_s = s[i] - reach - 1.0, hi_s = s[i] + reach + 1.0;
+    ranges[0][0] = ranges[0][1] = ranges[1][0] = 0;
+    ranges[1][1] = ranges[2][0] = ranges[2][1] = n;
     if (!(hi_s - lo_s >= L->total)) {
         ranges[1][0] = search(s, n, lo_s, 0);
         ranges[1][1] = search(s, n, hi_s, 0);
         ranges[0][1] = hi_s > L->total ? search(s, n, hi_s - L->total, 1) : 0; /* wrapped past the end */
         ranges[2][0] = lo_s < 0 ? search(s, n, lo_s + L->total, 0) : n;           /* wrapped before the start */
     }
+}
+
+/* The points of the loop within arc length reach of point i (arclength.indices_near, then the exact
+ * test): their indices (ascending) in L->near and signed arc lengths from i in L->d; returns the count. */
+static Py_ssize_t within(Loop *L, Py_ssize_t i, double reach)
+{
+    const double *s = L->s;
+    Py_ssize_t n = L->n, m = 0, ranges[3][2];
+    double half = 0.5 * L->total;
+    indices_near(L, i, reach, ranges);
     for (int r = 0; r < 3; r++)
         for (Py_ssize_t k = ranges[r][0]; k < ranges[r][1] && m < n; k++) {
             double d = small_mod(s[k] - s[i] + half, L->total) - half;
@@ -299,33 +324,49 @@ static int corner_pair(Loop *L, Py_ssize_t m, double reach, double angle, double
         for (int c = 0; c < 6; c++)
             sums[6 * (k + 1) + c] = sums[6 * k + c] + row[c];
     }
-    /* two runs pts[:cut], pts[cut:] for cut in 2 .. m - 2 */
-    double best2 = INFINITY, least = INFINITY, half = 0.5 * reach;
+    /* two runs pts[:cut] (residual head[cut]), pts[cut:] (tail[cut]) for cut in 2 .. m - 2 (the arc fits
+     * are done with u and work) */
+    double best2 = INFINITY, least = INFINITY, half = 0.5 * reach, *head = L->u, *tail = L->work;
     Py_ssize_t runs = 0;
     for (Py_ssize_t cut = 2; cut <= m - 2; cut++) {
-        double two = run_sse(L, 0, cut) + run_sse(L, cut, m);
+        head[cut] = run_sse(L, 0, cut);
+        tail[cut] = run_sse(L, cut, m);
+        double two = head[cut] + tail[cut];
         if (!(two >= best2))
             best2 = two;
     }
+    /* the directions of the first and last runs, measured when first asked for (NaN: not yet; d is done) */
+    double *first_angle = L->d, *last_angle = L->work + L->n;
+    for (Py_ssize_t cut = 2; cut <= m - 2; cut++)
+        first_angle[cut] = last_angle[cut] = NAN;
     for (int pass = 0; pass < 2; pass++) {
         /* pass 0: the least three-run residual; pass 1: the first best of those whose joins turn enough */
         double best = INFINITY;
         for (Py_ssize_t j = 2; j <= m - 2; j++)
             for (Py_ssize_t k = j + 2; k <= m - 2; k++) {
                 double middle = at[k - 1] - at[j];
+                if (middle > half)
+                    break; /* and longer for every later k (at ascends) */
                 if (!(middle >= 1.0 && middle <= half))
                     continue;
-                double three = run_sse(L, 0, j) + run_sse(L, j, k) + run_sse(L, k, m);
+                runs += pass == 0;
+                /* the three runs' residual is at least head + tail (rounding is monotonic) */
+                if (!(head[j] + tail[k] < (pass == 0 ? least : best)))
+                    continue;
+                double three = head[j] + run_sse(L, j, k) + tail[k];
                 if (pass == 0) {
-                    runs++;
                     if (!(three >= least))
                         least = three;
                     continue;
                 }
                 if (!(three < best))
                     continue;
+                if (isnan(first_angle[j]))
+                    first_angle[j] = run_angle(L, 0, j);
+                if (isnan(last_angle[k]))
+                    last_angle[k] = run_angle(L, k, m);
                 double mid = run_angle(L, j, k);
-                double t1 = signed_turn(run_angle(L, 0, j), mid), t2 = signed_turn(mid, run_angle(L, k, m));
+                double t1 = signed_turn(first_angle[j], mid), t2 = signed_turn(mid, last_angle[k]);
                 double shortest = t1 * t2 > 0 ? 1.0 : 1.5;
                 if (middle >= shortest && fabs(t1) > angle && fabs(t2) > angle) {
                     best = three;
@@ -412,9 +453,12 @@ static Py_ssize_t candidates(Loop *L, const double *strength, double scale, doub
             if (close)
                 continue;
             out[taken++] = q;
-            for (Py_ssize_t k = 0; k < n; k++)
-                if (loop_distance(L, k, q) < scale)
-                    blocked[k] = 1;
+            Py_ssize_t ranges[3][2];
+            indices_near(L, q, scale, ranges); /* a window round q, not the whole loop */
+            for (int r = 0; r < 3; r++)
+                for (Py_ssize_t k = ranges[r][0]; k < ranges[r][1]; k++)
+                    if (loop_distance(L, k, q) < scale)
+                        blocked[k] = 1;
         }
     }
     return taken;
