@@ -4,17 +4,15 @@ from __future__ import annotations
 
 import numpy as np
 
+from core.capture import _arclength
+
 
 def cumulative_length(points: np.ndarray, closed: bool = True) -> tuple[np.ndarray, float]:
     """Arc length at each point (starting at 0) and the total length (closing edge included if closed)."""
-    d = np.empty((max(len(points) - (0 if closed else 1), 0), 2))
-    np.subtract(points[1:], points[:-1], out=d[: max(len(points) - 1, 0)])
-    if closed and len(points):
-        np.subtract(points[0], points[-1], out=d[-1])
-    s = np.empty(len(d) + 1)
-    s[0] = 0.0
-    np.cumsum(np.hypot(d[:, 0], d[:, 1]), out=s[1:])
-    return s[: len(points)], float(s[-1])
+    pts = np.ascontiguousarray(points, float)
+    s = np.empty(len(pts))
+    total = _arclength.cumulative_length(pts, len(pts), closed, s)
+    return s, total
 
 
 def points_at(points: np.ndarray, s: np.ndarray, total: float, query: np.ndarray) -> np.ndarray:
@@ -24,16 +22,3 @@ def points_at(points: np.ndarray, s: np.ndarray, total: float, query: np.ndarray
     x = np.interp(q, ss, np.concatenate([points[:, 0], points[:1, 0]]))
     y = np.interp(q, ss, np.concatenate([points[:, 1], points[:1, 1]]))
     return np.column_stack([x, y])
-
-
-def indices_near(s: np.ndarray, total: float, i: int, reach: float) -> np.ndarray:
-    """Indices (ascending) of a closed loop's points within about ``reach`` of point i along it: every point
-    within reach and perhaps a few just beyond (the caller applies its own test), found by bisection
-    instead of measuring the whole loop."""
-    lo_s, hi_s = s[i] - reach - 1.0, s[i] + reach + 1.0
-    if hi_s - lo_s >= total:
-        return np.arange(len(s))
-    lo, hi = s.searchsorted((lo_s, hi_s)).tolist()
-    head = int(s.searchsorted(hi_s - total, side="right")) if hi_s > total else 0  # wrapped past the end
-    tail = int(s.searchsorted(lo_s + total)) if lo_s < 0 else len(s)  # wrapped before the start
-    return np.concatenate([np.arange(head), np.arange(lo, hi), np.arange(tail, len(s))])
