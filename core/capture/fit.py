@@ -422,25 +422,35 @@ def _direction(a: list[float], b: list[float]) -> Unit | None:
     return (x / n, y / n) if n > 1e-9 else None
 
 
-def _end_tangents(piece: Piece, end: np.ndarray) -> tuple[Unit | None, Unit | None]:
-    """Directions of travel at the start and the end of a piece."""
-    ctrl = [c.tolist() for c in (piece.start, *piece.handles, end)]
-    out = next((t for a in ctrl[1:] if (t := _direction(ctrl[0], a)) is not None), None)
-    back = next((t for a in reversed(ctrl[:-1]) if (t := _direction(a, ctrl[-1])) is not None), None)
-    return out, back
+def _leaving(piece: Piece, end: np.ndarray) -> Unit | None:
+    """Direction of travel at the start of a piece (towards its first control point apart from the start)."""
+    start = piece.start.tolist()
+    return next((t for a in (*piece.handles, end) if (t := _direction(start, a.tolist())) is not None), None)
 
 
-def corner_turns(pieces: list[Piece]) -> list[float]:
-    """Turn in degrees at the start node of every piece, from the fitted tangents either side."""
-    ends = [_end_tangents(p, pieces[(k + 1) % len(pieces)].start) for k, p in enumerate(pieces)]
-    turns = []
-    for k in range(len(pieces)):
-        t_in, t_out = ends[k - 1][1], ends[k][0]
+def _arriving(piece: Piece, end: np.ndarray) -> Unit | None:
+    """Direction of travel at the end of a piece (from its last control point apart from the end)."""
+    stop = end.tolist()
+    return next(
+        (t for a in (*piece.handles[::-1], piece.start) if (t := _direction(a.tolist(), stop)) is not None),
+        None,
+    )
+
+
+def corner_turns(pieces: list[Piece]) -> dict[int, float]:
+    """Turn in degrees at the start node of every piece that starts at a corner (not ``smooth_start``), by
+    piece index, from the fitted tangents either side (0 where a piece has no direction)."""
+    turns = {}
+    for k, p in enumerate(pieces):
+        if p.smooth_start:
+            continue
+        t_in = _arriving(pieces[k - 1], p.start)
+        t_out = _leaving(p, pieces[(k + 1) % len(pieces)].start)
         if t_in is None or t_out is None:
-            turns.append(0.0)
+            turns[k] = 0.0
             continue
         cos = t_in[0] * t_out[0] + t_in[1] * t_out[1]
-        turns.append(math.degrees(math.acos(min(max(cos, -1.0), 1.0))))
+        turns[k] = math.degrees(math.acos(min(max(cos, -1.0), 1.0)))
     return turns
 
 
@@ -460,8 +470,7 @@ def fit_boundary(
     meets = {} if meets is None else meets
     pieces, starts = _fit_boundary(points, corners, settings, meets)
     if min_turn > 0 and len(corners):
-        turns = corner_turns(pieces)
-        weak = {starts[k] for k, p in enumerate(pieces) if not p.smooth_start and turns[k] < min_turn}
+        weak = {starts[k] for k, turn in corner_turns(pieces).items() if turn < min_turn}
         if weak:
             keep = np.array([c for c in corners if int(c) not in weak], int)
             pieces, _ = _fit_boundary(points, keep, settings, meets)
