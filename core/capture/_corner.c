@@ -37,12 +37,24 @@ static Py_ssize_t straight_arm(const double *pts, const double *dist, Py_ssize_t
         skip = 0.5 * near;
         m = select_between(dist, n, skip, smaller(far, limit - skip), sel);
     }
+    /* the line of the points chosen so far, once known: a longer reach that adds no point keeps it */
+    Scatter sc;
+    double ux = 1.0, uy = 0.0, stray = 0.0;
+    int known = 0;
     double reach = far, end = smaller(limit - skip, longest);
     while (m >= 3 && reach < end) {
         reach *= 1.5;
         Py_ssize_t m2 = select_between(dist, n, skip, smaller(reach, end), longer);
-        if (small_tls_residual(pts, longer, m2) > max_residual)
+        if (m2 != m || !known) { /* (the reach only grows: as many points are the same points) */
+            sc = small_scatter(pts, longer, m2);
+            small_direction(&sc, &ux, &uy);
+            stray = small_line_distance(pts, longer, m2, &sc, ux, uy);
+            known = 1;
+        }
+        if (stray > max_residual) {
+            known = 0;
             break;
+        }
         Py_ssize_t *swap = sel;
         sel = longer;
         longer = swap;
@@ -50,11 +62,16 @@ static Py_ssize_t straight_arm(const double *pts, const double *dist, Py_ssize_t
     }
     *residual = 0.0;
     if (m >= 2) {
-        Scatter sc = small_scatter(pts, sel, m);
-        small_direction(&sc, &line[2], &line[3]);
+        if (!known) {
+            sc = small_scatter(pts, sel, m);
+            small_direction(&sc, &ux, &uy);
+            stray = small_line_distance(pts, sel, m, &sc, ux, uy);
+        }
         line[0] = sc.cx;
         line[1] = sc.cy;
-        *residual = small_line_distance(pts, sel, m, &sc, line[2], line[3]);
+        line[2] = ux;
+        line[3] = uy;
+        *residual = stray;
     }
     return m;
 }
