@@ -5,10 +5,11 @@ import shutil
 
 import numpy as np
 
-from core.capture.bezier_fit import distances_to_polyline
+from core.capture.bezier_fit import distances_to_polyline, fit_cubic
 from core.capture.binarize import binarize
 from core.capture.load import load_image
 from core.capture.options import CaptureOptions
+from core.capture.rational_fit import SHAPE_RANGE, fit_rational
 from core.capture.trace import GRADED_TOLERANCE, boundaries_of, trace_contours, trace_image
 from core.cli import main
 from core.io.ufo import read_font, write_font
@@ -66,3 +67,38 @@ def test_traced_rational_glif_round_trips_and_draws_within_tolerance(tmp_path, r
         np.testing.assert_allclose(got_params, want_params, rtol=1e-9)
         # the file draws what the trace made (which test 1 measured against the boundary)
         assert distances_to_polyline(drawn(got), drawn(want)).max() < 1e-6
+
+
+def _degenerate_spans():
+    """Spans no boundary should give but a caller can: (name, points, p0, p3, d0, d3)."""
+    line = np.column_stack([np.linspace(1.0, 9.0, 12), np.zeros(12)])
+    holed = line + [0.0, 1.0]
+    holed[4, 1] = np.nan
+    spiked = holed.copy()
+    spiked[4, 1] = np.inf
+    right, up = np.array([1.0, 0.0]), np.array([0.0, 1.0])
+    origin, end = np.zeros(2), np.array([10.0, 0.0])
+    return [
+        ("coincident", np.zeros((12, 2)), origin, origin, right, up),
+        ("coincident, free ends", np.zeros((12, 2)), origin, origin, None, None),
+        ("collinear", line, origin, end, right, right),
+        ("a NaN point", holed, origin, end, right, up),
+        ("a NaN point, free ends", holed, origin, end, None, None),
+        ("an infinite point", spiked, origin, end, None, None),
+        ("a NaN tangent", line, origin, end, np.array([np.nan, 0.0]), up),
+        ("zero tangents", line + [0.0, 1.0], origin, end, np.zeros(2), np.zeros(2)),
+        ("coordinates near overflow", line * 1e300, origin, end * 1e300, None, None),
+    ]
+
+
+def test_degenerate_or_non_finite_spans_give_no_fit_or_a_finite_one():
+    for name, points, p0, p3, d0, d3 in _degenerate_spans():
+        with np.errstate(all="ignore"):
+            start = fit_cubic(points, p0, p3, d0, d3, 4, 0.5)
+        got = fit_rational(points, start, d0, d3, 8, 0.5)  # no exception, no crash
+        if got is not None:  # a fit the caller may use: finite, in the editable range
+            assert np.isfinite(got.control).all(), name
+            assert SHAPE_RANGE[0] <= got.v <= SHAPE_RANGE[1] and SHAPE_RANGE[0] <= got.w <= SHAPE_RANGE[1], (
+                name
+            )
+            assert got.error >= 0.0, name
