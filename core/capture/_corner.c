@@ -3,6 +3,7 @@
  *
  * Arrays come in through the buffer protocol (_buffers.h); results go into buffers the caller allocated.
  */
+#include "_arclength.h"
 #include "_buffers.h"
 #include "_small_fits.h"
 
@@ -58,36 +59,83 @@ static Py_ssize_t straight_arm(const double *pts, const double *dist, Py_ssize_t
     return m;
 }
 
-static PyObject *py_arm(PyObject *self, PyObject *args)
+/* Both straight arms of corner i of the closed loop raw (n points, arc length s at each, total): the points
+ * within `longest` along the loop either way (loop_window) are the candidates, each arm limited by the room to
+ * the neighbouring corner (room_behind, room_ahead: an arm stops short of it, so the two corners of a serif or a
+ * bar end each get their own edge, not the turn beyond it). Fills lines (the arm ahead's line, then behind's,
+ * each centroid x, y, direction x, y), residuals (how far each arm's points lie from its line at most) and
+ * close with the indices of the points within `far` of the corner either way (ascending); returns how many
+ * points each arm has (a line needs two) and how many are close. */
+typedef struct {
+    Py_ssize_t ahead, behind, close;
+} ArmCounts;
+
+static ArmCounts corner_arms(const double *raw, const double *s, Py_ssize_t n, double total, Py_ssize_t i,
+                             double near, double far, double longest, double room_behind, double room_ahead,
+                             double max_residual, Py_ssize_t *work, double *fwork, double *lines,
+                             double *residuals, int64_t *close)
 {
-    PyObject *pts_obj, *dist_obj, *line_obj;
-    Py_ssize_t n;
-    double near, far, limit, longest, max_residual;
-    if (!PyArg_ParseTuple(args, "OOndddddO", &pts_obj, &dist_obj, &n, &near, &far, &limit, &longest,
-                          &max_residual, &line_obj))
+    Py_ssize_t *window = work, *sel = work + n, *longer = work + 2 * n;
+    double *pts = fwork, *ahead = fwork + 2 * n, *behind = fwork + 3 * n;
+    Py_ssize_t m = loop_window(s, n, total, i, longest, window);
+    ArmCounts c = {0, 0, 0};
+    for (Py_ssize_t k = 0; k < m; k++) {
+        Py_ssize_t w = window[k];
+        double d = s[w] - s[i];
+        pts[2 * k] = raw[2 * w];
+        pts[2 * k + 1] = raw[2 * w + 1];
+        ahead[k] = small_mod(d, total);
+        behind[k] = small_mod(-d, total);
+        if (ahead[k] < far || behind[k] < far)
+            close[c.close++] = w;
+    }
+    c.ahead = straight_arm(pts, ahead, m, near, far, room_ahead, longest, max_residual, sel, longer, lines,
+                           &residuals[0]);
+    c.behind = straight_arm(pts, behind, m, near, far, room_behind, longest, max_residual, sel, longer, lines + 4,
+                            &residuals[1]);
+    return c;
+}
+
+static PyObject *py_corner_arms(PyObject *self, PyObject *args)
+{
+    PyObject *raw_obj, *s_obj, *lines_obj, *res_obj, *close_obj;
+    Py_ssize_t n, i;
+    double total, near, far, longest, room_behind, room_ahead, max_residual;
+    if (!PyArg_ParseTuple(args, "OOndnddddddOOO", &raw_obj, &s_obj, &n, &total, &i, &near, &far, &longest,
+                          &room_behind, &room_ahead, &max_residual, &lines_obj, &res_obj, &close_obj))
         return NULL;
-    Py_buffer v[3];
-    if (get_doubles(pts_obj, &v[0], 2 * n, 0, "points") < 0)
-        return NULL;
-    if (get_doubles(dist_obj, &v[1], n, 0, "dist") < 0) {
-        release_all(v, 1);
+    if (i < 0 || i >= n) {
+        PyErr_Format(PyExc_ValueError, "corner_arms: corner %zd outside [0, %zd)", i, n);
         return NULL;
     }
-    if (get_doubles(line_obj, &v[2], 4, 1, "line") < 0) {
-        release_all(v, 2);
+    PyObject *objs[] = {raw_obj, s_obj, lines_obj, res_obj};
+    Py_ssize_t sizes[] = {2 * n, n, 8, 2};
+    const char *names[] = {"raw", "s", "lines", "residuals"};
+    Py_buffer v[5];
+    for (int b = 0; b < 4; b++) {
+        if (get_doubles(objs[b], &v[b], sizes[b], b >= 2, names[b]) < 0) {
+            release_all(v, b);
+            return NULL;
+        }
+    }
+    if (get_int64s(close_obj, &v[4], n, 1, "close") < 0) {
+        release_all(v, 4);
         return NULL;
     }
-    Py_ssize_t *sel = PyMem_Malloc(2 * (n + 1) * sizeof(Py_ssize_t));
-    if (sel == NULL) {
-        release_all(v, 3);
-        return PyErr_NoMemory();
+    Py_ssize_t *work = PyMem_Malloc((3 * n + 1) * sizeof(Py_ssize_t));
+    double *fwork = PyMem_Malloc((4 * n + 1) * sizeof(double));
+    PyObject *out = NULL;
+    if (work == NULL || fwork == NULL) {
+        PyErr_NoMemory();
+    } else {
+        ArmCounts c = corner_arms(v[0].buf, v[1].buf, n, total, i, near, far, longest, room_behind, room_ahead,
+                                  max_residual, work, fwork, v[2].buf, v[3].buf, v[4].buf);
+        out = Py_BuildValue("nnn", c.ahead, c.behind, c.close);
     }
-    double residual;
-    Py_ssize_t m = straight_arm(v[0].buf, v[1].buf, n, near, far, limit, longest, max_residual, sel, sel + n + 1,
-                                v[2].buf, &residual);
-    PyMem_Free(sel);
-    release_all(v, 3);
-    return Py_BuildValue("nd", m, residual);
+    PyMem_Free(work);
+    PyMem_Free(fwork);
+    release_all(v, 5);
+    return out;
 }
 
 static PyObject *py_tls_residual(PyObject *self, PyObject *args)
@@ -106,12 +154,8 @@ static PyObject *py_tls_residual(PyObject *self, PyObject *args)
 
 static inline double sign(double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : x); } /* numpy's: NaN stays NaN */
 
-/* x mod 1 as numpy has it (the result in [0, 1)). */
-static inline double mod1(double x)
-{
-    double r = fmod(x, 1.0);
-    return (r != 0 && r < 0) ? r + 1.0 : r;
-}
+/* Does a boundary point at height y lie between horizontal neighbours, on a row of centres (y = k + 1/2)? */
+static inline int on_row(double y) { return fabs(small_mod(y, 1.0) - 0.5) < 1e-6; }
 
 /* The ink and the paper pixel centre either side of boundary point i of the n in raw (binary crossings: half a
  * pixel along the crossing axis, the one between horizontal neighbours on a row of centres, y = k + 1/2; ink
@@ -119,7 +163,7 @@ static inline double mod1(double x)
 static void centres_beside(const double *raw, Py_ssize_t n, Py_ssize_t i, double *ink, double *paper)
 {
     const double *p = raw + 2 * i, *next = raw + 2 * ((i + 1) % n), *prev = raw + 2 * ((i + n - 1) % n);
-    int row = fabs(mod1(p[1]) - 0.5) < 1e-6;
+    int row = on_row(p[1]);
     double hx = row ? 0.5 : 0.0, hy = row ? 0.0 : 0.5;
     /* the axis component of the left of travel on screen (y down), (travel_y, -travel_x) */
     double side = sign(row ? next[1] - prev[1] : -(next[0] - prev[0]));
@@ -267,10 +311,214 @@ static PyObject *py_span_points(PyObject *self, PyObject *args)
     return PyLong_FromSsize_t(kept);
 }
 
+/* One extremum candidate of a run: where along it (arc length), at which of its points, the tangent there. */
+typedef struct {
+    double at;
+    Py_ssize_t m;
+    double dx, dy;
+} Extremum;
+
+/* Points of a run (indices `run` into the smoothed loop sm of n points, in order) with a horizontal or vertical
+ * tangent: the derivative over +-h (from the points at arc length s +- h) changes sign along one axis, under
+ * ~1.5 deg off the axis counting as on it. Sign changes that come in close pairs (closer than 2h) are noise
+ * and cancel; an odd cluster gives one extremum at its middle, at least h from either end of the run and h
+ * from the one before. Fills found (capacity 2 * len) in order along the run; returns how many. */
+static Py_ssize_t run_extrema(const double *sm, const double *s, Py_ssize_t n, double total, const int64_t *run,
+                              Py_ssize_t len, double h, double *work, Extremum *found)
+{
+    double *der = work, *arc = work + 2 * len, *pos = work + 3 * len;
+    Py_ssize_t behind = 0, ahead = 0;
+    for (Py_ssize_t k = 0; k < len; k++) {
+        double lo[2], hi[2];
+        loop_point_at(sm, s, n, total, s[run[k]] - h, &behind, lo);
+        loop_point_at(sm, s, n, total, s[run[k]] + h, &ahead, hi);
+        der[2 * k] = hi[0] - lo[0];
+        der[2 * k + 1] = hi[1] - lo[1];
+    }
+    /* arc length along the run; a run round the whole loop (one corner, or none) ends at total, not 0 */
+    arc[0] = 0.0;
+    for (Py_ssize_t k = 1; k < len; k++)
+        arc[k] = arc[k - 1] + small_mod(s[run[k]] - s[run[k - 1]], total);
+    double length = arc[len - 1];
+    Py_ssize_t count = 0;
+    for (int axis = 0; axis < 2; axis++) {
+        /* sign changes between successive points of nonzero sign, at the middle of the pair */
+        Py_ssize_t flips = 0, last = -1;
+        double last_sign = 0.0;
+        for (Py_ssize_t k = 0; k < len; k++) {
+            double v = der[2 * k + axis];
+            double sg = sign(fabs(v) < 0.05 * h ? 0.0 : v);
+            if (sg == 0)
+                continue;
+            if (last >= 0 && sg != last_sign)
+                pos[flips++] = 0.5 * (arc[k] + arc[last]);
+            last = k;
+            last_sign = sg;
+        }
+        int other = 1 - axis;
+        for (Py_ssize_t k = 0; k < flips;) {
+            Py_ssize_t j = k;
+            while (j + 1 < flips && pos[j + 1] - pos[j] < 2 * h)
+                j++;
+            if ((j - k) % 2 == 0) {
+                double at = 0.5 * (pos[k] + pos[j]);
+                if (h < at && at < length - h) {
+                    Py_ssize_t m = 0;
+                    double best = INFINITY;
+                    for (Py_ssize_t i = 0; i < len; i++) {
+                        double d = fabs(arc[i] - at);
+                        if (d < best) {
+                            best = d;
+                            m = i;
+                        }
+                    }
+                    double t = sign(der[2 * m + other]);
+                    Extremum e = {at, m, 0.0, 0.0};
+                    (other == 0 ? &e.dx : &e.dy)[0] = t != 0 ? t : 1.0;
+                    /* in order of at, after any equal one (a stable sort) */
+                    Py_ssize_t i = count++;
+                    while (i > 0 && found[i - 1].at > at) {
+                        found[i] = found[i - 1];
+                        i--;
+                    }
+                    found[i] = e;
+                }
+            }
+            k = j + 1;
+        }
+    }
+    Py_ssize_t kept = 0;
+    double last_at = -INFINITY;
+    for (Py_ssize_t k = 0; k < count; k++) {
+        if (found[k].at - last_at >= h) {
+            found[kept++] = found[k];
+            last_at = found[k].at;
+        }
+    }
+    return kept;
+}
+
+static PyObject *py_run_extrema(PyObject *self, PyObject *args)
+{
+    PyObject *sm_obj, *s_obj, *run_obj;
+    Py_ssize_t n, len;
+    double total, h;
+    if (!PyArg_ParseTuple(args, "OOndOnd", &sm_obj, &s_obj, &n, &total, &run_obj, &len, &h))
+        return NULL;
+    if (len < 1 || n < 1)
+        return PyList_New(0);
+    Py_buffer v[3];
+    if (get_doubles(sm_obj, &v[0], 2 * n, 0, "sm") < 0)
+        return NULL;
+    if (get_doubles(s_obj, &v[1], n, 0, "s") < 0) {
+        release_all(v, 1);
+        return NULL;
+    }
+    if (get_indices(run_obj, &v[2], len, n, "run") < 0) {
+        release_all(v, 2);
+        return NULL;
+    }
+    double *work = PyMem_Malloc(4 * len * sizeof(double));
+    Extremum *found = PyMem_Malloc(2 * len * sizeof(Extremum));
+    PyObject *out = NULL;
+    if (work == NULL || found == NULL) {
+        PyErr_NoMemory();
+    } else {
+        const int64_t *run = v[2].buf;
+        Py_ssize_t count = run_extrema(v[0].buf, v[1].buf, n, total, run, len, h, work, found);
+        out = PyList_New(count);
+        for (Py_ssize_t k = 0; out != NULL && k < count; k++) {
+            PyObject *item = Py_BuildValue("(Ldd)", (long long)run[found[k].m], found[k].dx, found[k].dy);
+            if (item == NULL)
+                Py_CLEAR(out);
+            else
+                PyList_SET_ITEM(out, k, item);
+        }
+    }
+    PyMem_Free(work);
+    PyMem_Free(found);
+    release_all(v, 3);
+    return out;
+}
+
+/* Where the boundary near point i of the n in raw peaks across an axis-aligned tangent (`along`: 0 where the
+ * tangent is horizontal, 1 vertical): the vertex of the least-squares parabola (small_parabola) of the
+ * points within arc length w of it, across against along, a binary staircase's flat top saying little on its
+ * own. Writes it to out; raw[i] itself where fewer than five points or less than a pixel along give no
+ * parabola, or their abscissae take fewer than three values. */
+static void extremum_position(const double *raw, const double *s, Py_ssize_t n, double total, Py_ssize_t i,
+                              int along, double w, Py_ssize_t *window, double *work, double *out)
+{
+    int across = 1 - along;
+    double *u = work, *pts = work + n, *scratch = work + 3 * n;
+    Py_ssize_t m = loop_window(s, n, total, i, w, window), kept = 0;
+    double lo = INFINITY, hi = -INFINITY;
+    for (Py_ssize_t k = 0; k < m; k++) {
+        const double *p = raw + 2 * window[k];
+        double d = fabs(s[window[k]] - s[i]), wrapped = total - d;
+        d = (wrapped < d || isnan(wrapped)) ? wrapped : d; /* np.minimum */
+        if (!(d <= w))
+            continue;
+        pts[2 * kept] = p[0];
+        pts[2 * kept + 1] = p[1];
+        u[kept] = p[along] - raw[2 * i + along];
+        lo = small_max(lo, -u[kept]);
+        hi = small_max(hi, u[kept]);
+        kept++;
+    }
+    double coef[3][2];
+    out[0] = raw[2 * i];
+    out[1] = raw[2 * i + 1];
+    if (kept < 5 || hi + lo < 1.0 || small_parabola(u, pts, kept, scratch, coef) < 0)
+        return;
+    double c0 = coef[0][across], c1 = coef[1][across], c2 = coef[2][across];
+    double uv = fabs(c2) > 1e-9 ? -c1 / (2 * c2) : 0.0;
+    if (fabs(uv) > 0.5 * w)
+        uv = 0.0;
+    out[along] = raw[2 * i + along] + uv;
+    out[across] = c0 + c1 * uv + c2 * uv * uv;
+}
+
+static PyObject *py_extremum_position(PyObject *self, PyObject *args)
+{
+    PyObject *raw_obj, *s_obj, *out_obj;
+    Py_ssize_t n, i;
+    double total, w;
+    int along;
+    if (!PyArg_ParseTuple(args, "OOndnidO", &raw_obj, &s_obj, &n, &total, &i, &along, &w, &out_obj))
+        return NULL;
+    if (i < 0 || i >= n || along < 0 || along > 1) {
+        PyErr_Format(PyExc_ValueError, "extremum_position: point %zd of %zd, axis %d", i, n, along);
+        return NULL;
+    }
+    PyObject *objs[] = {raw_obj, s_obj, out_obj};
+    Py_ssize_t sizes[] = {2 * n, n, 2};
+    const char *names[] = {"raw", "s", "out"};
+    Py_buffer v[3];
+    for (int b = 0; b < 3; b++) {
+        if (get_doubles(objs[b], &v[b], sizes[b], b == 2, names[b]) < 0) {
+            release_all(v, b);
+            return NULL;
+        }
+    }
+    Py_ssize_t *window = PyMem_Malloc((n + 1) * sizeof(Py_ssize_t));
+    double *work = PyMem_Malloc((5 * n + 1) * sizeof(double));
+    if (window == NULL || work == NULL)
+        PyErr_NoMemory();
+    else
+        extremum_position(v[0].buf, v[1].buf, n, total, i, along, w, window, work, v[2].buf);
+    PyMem_Free(window);
+    PyMem_Free(work);
+    release_all(v, 3);
+    if (PyErr_Occurred())
+        return NULL;
+    Py_RETURN_NONE;
+}
+
 static PyMethodDef methods[] = {
-    {"arm", py_arm, METH_VARARGS,
-     "arm(points, dist, n, near, far, limit, longest, max_residual, line) -> (count, residual): a corner's "
-     "straight arm, its line into line (centroid, direction) when count >= 2"},
+    {"corner_arms", py_corner_arms, METH_VARARGS,
+     "corner_arms(raw, s, n, total, i, near, far, longest, room_behind, room_ahead, max_residual, lines, "
+     "residuals, close) -> (ahead, behind, close): the straight arms of corner i"},
     {"tls_residual", py_tls_residual, METH_VARARGS,
      "tls_residual(points, n): largest distance of the points from their total least-squares line"},
     {"hold", py_hold, METH_VARARGS,
@@ -279,6 +527,12 @@ static PyMethodDef methods[] = {
     {"span_points", py_span_points, METH_VARARGS,
      "span_points(raw, also, n, start, stop, p0, cut0, p3, cut3, out, out_also) -> count: the loop's points "
      "start .. stop - 1 farther than the cuts from the nodes, and the same points of also (or None)"},
+    {"run_extrema", py_run_extrema, METH_VARARGS,
+     "run_extrema(sm, s, n, total, run, len, h) -> [(index, tx, ty)]: the run's points with an axis-aligned "
+     "tangent, and that tangent"},
+    {"extremum_position", py_extremum_position, METH_VARARGS,
+     "extremum_position(raw, s, n, total, i, along, w, out): where the boundary near point i peaks across an "
+     "axis-aligned tangent"},
     {NULL, NULL, 0, NULL},
 };
 
