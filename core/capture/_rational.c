@@ -63,11 +63,27 @@ static void pack(const Shape *s, const double *ctrl, double *x)
     x[s->m - 2] = x[s->m - 1] = log(3.0);
 }
 
+/* The cubic Bernstein basis at a parameter and its first two derivatives: what a point's parameter gives,
+ * whatever the curve. */
 typedef struct {
-    double b[4];              /* the (unweighted) Bernstein basis */
+    double b[4], d1[4], d2[4];
+} Basis;
+
+typedef struct {
     double q[2], q1[2], q2[2]; /* Q, Q', Q'' */
-    double den;               /* the denominator */
+    double den;                /* the denominator */
 } Point;
+
+static void basis(double t, Basis *e)
+{
+    double s = 1.0 - t;
+    double b[4] = {pow(s, 3.0), 3.0 * s * s * t, 3.0 * s * t * t, pow(t, 3.0)};
+    double d1[4] = {-3.0 * s * s, 3.0 * s * s - 6.0 * s * t, 6.0 * s * t - 3.0 * t * t, 3.0 * t * t};
+    double d2[4] = {6.0 * s, 6.0 * t - 12.0 * s, 6.0 * s - 12.0 * t, 6.0 * t};
+    memcpy(e->b, b, sizeof b);
+    memcpy(e->d1, d1, sizeof d1);
+    memcpy(e->d2, d2, sizeof d2);
+}
 
 /* sum_k a[k] ctrl[k][c], as the gemm kernel sums it. */
 static double combine(const double a[4], const double *ctrl, int c)
@@ -75,33 +91,29 @@ static double combine(const double a[4], const double *ctrl, int c)
     return fma(a[3], ctrl[6 + c], fma(a[2], ctrl[4 + c], fma(a[1], ctrl[2 + c], a[0] * ctrl[c])));
 }
 
-/* The segment at t: Sarfraz (3.1) as the rational Bézier with weights (1, v/3, w/3, 1), and up to `order`
- * of its derivatives, Q' = (N' - D' Q) / D, Q'' = (N'' - 2 D' Q' - D'' Q) / D. */
-static void evaluate(const double ctrl[8], double v, double w, double t, int order, Point *p)
+/* The segment at the parameter of basis e: Sarfraz (3.1) as the rational Bézier with weights
+ * (1, v/3, w/3, 1), and up to `order` of its derivatives, Q' = (N' - D' Q) / D,
+ * Q'' = (N'' - 2 D' Q' - D'' Q) / D. */
+static void evaluate(const double ctrl[8], double v, double w, const Basis *e, int order, Point *p)
 {
-    double s = 1.0 - t, wt[4] = {1.0, v / 3.0, w / 3.0, 1.0};
-    double b[4] = {pow(s, 3.0), 3.0 * s * s * t, 3.0 * s * t * t, pow(t, 3.0)}, bw[4];
-    for (int k = 0; k < 4; k++) {
-        p->b[k] = b[k];
-        bw[k] = b[k] * wt[k];
-    }
+    double wt[4] = {1.0, v / 3.0, w / 3.0, 1.0}, bw[4], d1w[4], d2w[4];
+    for (int k = 0; k < 4; k++)
+        bw[k] = e->b[k] * wt[k];
     double den = ((bw[0] + bw[1]) + bw[2]) + bw[3];
     p->den = den;
     for (int c = 0; c < 2; c++)
         p->q[c] = combine(bw, ctrl, c) / den;
     if (order < 1)
         return;
-    double d1[4] = {-3.0 * s * s, 3.0 * s * s - 6.0 * s * t, 6.0 * s * t - 3.0 * t * t, 3.0 * t * t}, d1w[4];
     for (int k = 0; k < 4; k++)
-        d1w[k] = d1[k] * wt[k];
+        d1w[k] = e->d1[k] * wt[k];
     double den1 = ((d1w[0] + d1w[1]) + d1w[2]) + d1w[3];
     for (int c = 0; c < 2; c++)
         p->q1[c] = (combine(d1w, ctrl, c) - den1 * p->q[c]) / den;
     if (order < 2)
         return;
-    double d2[4] = {6.0 * s, 6.0 * t - 12.0 * s, 6.0 * s - 12.0 * t, 6.0 * t}, d2w[4];
     for (int k = 0; k < 4; k++)
-        d2w[k] = d2[k] * wt[k];
+        d2w[k] = e->d2[k] * wt[k];
     double den2 = ((d2w[0] + d2w[1]) + d2w[2]) + d2w[3];
     for (int c = 0; c < 2; c++)
         p->q2[c] = (combine(d2w, ctrl, c) - 2.0 * den1 * p->q1[c] - den2 * p->q[c]) / den;
@@ -118,17 +130,19 @@ static double clip01(double x)
 }
 
 /* Newton steps on (Q(t) - p) . Q'(t) = 0 from the parameters t (n) into out, kept in [0, 1] and in order
- * (Sarfraz §13.6, for the rational curve). out may be t. */
+ * (Sarfraz §13.6, for the rational curve); at_t: the bases at t, or NULL. */
 static void project(const double ctrl[8], double v, double w, const double *pts, Py_ssize_t n, const double *t,
-                    double *out, int steps)
+                    const Basis *at_t, double *out, int steps)
 {
-    if (out != t)
-        memcpy(out, t, n * sizeof(double));
+    memcpy(out, t, n * sizeof(double));
     for (int k = 0; k < steps; k++) {
         double floor = 0.0;
         for (Py_ssize_t i = 0; i < n; i++) {
+            Basis own;
+            if (k > 0 || at_t == NULL)
+                basis(out[i], &own);
             Point p;
-            evaluate(ctrl, v, w, out[i], 2, &p);
+            evaluate(ctrl, v, w, k > 0 || at_t == NULL ? &own : &at_t[i], 2, &p);
             double rx = p.q[0] - pts[2 * i], ry = p.q[1] - pts[2 * i + 1];
             double num = rx * p.q1[0] + ry * p.q1[1];
             double den = (p.q1[0] * p.q1[0] + p.q1[1] * p.q1[1]) + (rx * p.q2[0] + ry * p.q2[1]);
@@ -144,6 +158,7 @@ static void project(const double ctrl[8], double v, double w, const double *pts,
 typedef struct {
     double *an, *at, *dist, *sq; /* n each; sq: work for the sums of squares */
     Point *at_point;             /* n */
+    Basis *basis;                /* n */
     double (*frame)[4];          /* n: tangent (x, y), normal (x, y) */
 } Residuals;
 
@@ -152,7 +167,8 @@ static void residuals(const double ctrl[8], double v, double w, const double *pt
 {
     for (Py_ssize_t i = 0; i < n; i++) {
         Point p;
-        evaluate(ctrl, v, w, t[i], 1, &p);
+        basis(t[i], &res->basis[i]);
+        evaluate(ctrl, v, w, &res->basis[i], 1, &p);
         double len = hypot(p.q1[0], p.q1[1]);
         len = nan_max(len, 1e-12);
         double tx = p.q1[0] / len, ty = p.q1[1] / len, nx = -ty, ny = tx;
@@ -185,8 +201,8 @@ static void jacobian(const Shape *s, const double ctrl[8], double v, double w, c
     int m = s->m;
     for (Py_ssize_t i = 0; i < n; i++) {
         const Point *p = &res->at_point[i];
-        const double *f = res->frame[i];
-        double g1 = v / 3.0 * p->b[1] / p->den, g2 = w / 3.0 * p->b[2] / p->den;
+        const double *f = res->frame[i], *b = res->basis[i].b;
+        double g1 = v / 3.0 * b[1] / p->den, g2 = w / 3.0 * b[2] / p->den;
         double col[MAX_UNKNOWNS][2];
         int j = 0;
         if (s->k0 == 1)
@@ -285,19 +301,20 @@ static int fit(const Shape *s, const Limits *lim, const double *pts, Py_ssize_t 
     int m = s->m;
     /* per point: t and the trial t; an, at, dist, sq, a frame and a Point for the current and for the trial
      * residuals; rows (2 n, m) and their right-hand side (2 n) */
-    double *mem = PyMem_Malloc(sizeof(double) * ((2 + 16 + 2 * m + 2) * n) + 2 * sizeof(Point) * n);
+    double *mem = PyMem_Malloc(sizeof(double) * ((2 + 16 + 2 * m + 2) * n) + 2 * (sizeof(Point) + sizeof(Basis)) * n);
     if (mem == NULL)
         return -1;
     double *t = mem, *t2 = t + n, *r = t2 + n, *rows = r + 16 * n, *rhs = rows + 2 * m * n;
     Point *points = (Point *)(rhs + 2 * n);
-    Residuals one = {r, r + n, r + 2 * n, r + 3 * n, points, (double(*)[4])(r + 4 * n)};
-    Residuals two = {r + 8 * n, r + 9 * n, r + 10 * n, r + 11 * n, points + n, (double(*)[4])(r + 12 * n)};
+    Basis *bases = (Basis *)(points + 2 * n);
+    Residuals one = {r, r + n, r + 2 * n, r + 3 * n, points, bases, (double(*)[4])(r + 4 * n)};
+    Residuals two = {r + 8 * n, r + 9 * n, r + 10 * n, r + 11 * n, points + n, bases + n, (double(*)[4])(r + 12 * n)};
     Residuals *cur = &one, *trial = &two;
     double x[MAX_UNKNOWNS], v, w, damping = 1e-3;
     int found = 0, known = 0; /* are cur's residuals those of ctrl, v, w at t? (a step's trial, accepted) */
     pack(s, start_ctrl, x);
     unpack(s, x, ctrl, &v, &w);
-    project(ctrl, v, w, pts, n, start_t, t, 3);
+    project(ctrl, v, w, pts, n, start_t, NULL, t, 3);
     for (int k = 0; k < rounds; k++) {
         if (!known)
             residuals(ctrl, v, w, pts, n, t, cur);
@@ -329,7 +346,7 @@ static int fit(const Shape *s, const Limits *lim, const double *pts, Py_ssize_t 
                 x2[i] = x[i] + step[i];
             double c2[8], v2, w2;
             unpack(s, x2, c2, &v2, &w2);
-            project(c2, v2, w2, pts, n, t, t2, 1);
+            project(c2, v2, w2, pts, n, t, cur->basis, t2, 1); /* cur's residuals are at t */
             residuals(c2, v2, w2, pts, n, t2, trial);
             cost2 = cost_of(trial, n);
             if (cost2 < cost) {
@@ -426,8 +443,10 @@ static PyObject *py_fit_rational(PyObject *self, PyObject *args)
         double *out = views[3].buf, *poly = views[4].buf;
         memcpy(out, ctrl, sizeof ctrl);
         for (Py_ssize_t i = 0; i <= m; i++) {
+            Basis e;
             Point p;
-            evaluate(ctrl, v, w, i == m ? 1.0 : i * (1.0 / m), 0, &p);
+            basis(i == m ? 1.0 : i * (1.0 / m), &e);
+            evaluate(ctrl, v, w, &e, 0, &p);
             poly[2 * i] = p.q[0];
             poly[2 * i + 1] = p.q[1];
         }
