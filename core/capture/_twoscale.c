@@ -12,6 +12,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "_arclength.h"
 #include "_buffers.h"
 #include "_small_fits.h"
 
@@ -28,68 +29,6 @@ typedef struct {
     double *d, *u, *pts, *work, *at, *sums;
 } Loop;
 
-/* First index of the ascending s[0:n] whose value is >= v (right: > v), as numpy's searchsorted. */
-static Py_ssize_t search(const double *s, Py_ssize_t n, double v, int right)
-{
-    Py_ssize_t lo = 0, hi = n;
-    while (lo < hi) {
-        Py_ssize_t mid = lo + (hi - lo) / 2;
-        if (right ? s[mid] <= v : s[mid] < v)
-            lo = mid + 1;
-        else
-            hi = mid;
-    }
-    return lo;
-}
-
-/* The point of the closed polygon at arc length q (any real value; it wraps), as arclength.points_at has
- * it: numpy's remainder, then np.interp over the arc lengths with the first point again at the end.
- * *knot is where the last query's interval started: queries at rising arc lengths walk on from it. */
-static void point_at(const Loop *L, double q, double *out, Py_ssize_t *knot)
-{
-    const double *s = L->s, *p = L->p;
-    Py_ssize_t n = L->n;
-    q = small_mod(q, L->total);
-    if (isnan(q)) {
-        out[0] = out[1] = q;
-        return;
-    }
-    if (q >= L->total) { /* the closing knot */
-        out[0] = p[0];
-        out[1] = p[1];
-        return;
-    }
-    /* np.interp's interval: the last knot j of s[0 .. n - 1] at or below q */
-    Py_ssize_t j = *knot;
-    if (j < n && s[j] <= q)
-        while (j + 1 < n && s[j + 1] <= q)
-            j++;
-    else
-        j = search(s, n, q, 1) - 1;
-    if (j < 0) { /* below the first knot: np.interp's left value */
-        out[0] = p[0];
-        out[1] = p[1];
-        return;
-    }
-    *knot = j;
-    const double *a = p + 2 * j, *b = p + 2 * (j + 1 < n ? j + 1 : 0);
-    if (s[j] == q) {
-        out[0] = a[0];
-        out[1] = a[1];
-        return;
-    }
-    double s0 = s[j], s1 = j + 1 < n ? s[j + 1] : L->total;
-    for (int c = 0; c < 2; c++) {
-        double slope = (b[c] - a[c]) / (s1 - s0), v = slope * (q - s0) + a[c];
-        if (isnan(v)) { /* np.interp's retry from the other end */
-            v = slope * (q - s1) + b[c];
-            if (isnan(v) && a[c] == b[c])
-                v = a[c];
-        }
-        out[c] = v;
-    }
-}
-
 /* The cross and dot products of the chords of arc length a behind and ahead of each point (whose signed
  * angle, numpy's arctan2 of the two, is the chord angle theta(a)): cross into cross[0 .. n - 1], dot
  * into dot[0 .. n - 1]. */
@@ -99,8 +38,8 @@ static void chords(const Loop *L, double a, double *cross, double *dot)
     for (Py_ssize_t i = 0; i < L->n; i++) {
         const double *p = L->p + 2 * i;
         double back[2], ahead[2];
-        point_at(L, L->s[i] - a, back, &behind);
-        point_at(L, L->s[i] + a, ahead, &ahead_knot);
+        loop_point_at(L->p, L->s, L->n, L->total, L->s[i] - a, &behind, back);
+        loop_point_at(L->p, L->s, L->n, L->total, L->s[i] + a, &ahead_knot, ahead);
         double ux = p[0] - back[0], uy = p[1] - back[1], vx = ahead[0] - p[0], vy = ahead[1] - p[1];
         cross[i] = ux * vy - uy * vx;
         dot[i] = (0.0 + ux * vx) + uy * vy; /* numpy's sum over a row starts at +0 */
@@ -119,40 +58,20 @@ static void strengths(const double *t1, const double *t2, Py_ssize_t n, double *
     }
 }
 
-/* Index ranges [ranges[r][0], ranges[r][1]) (ascending, r = 0 .. 2) of the loop's points within about reach
- * of point i along it, as arclength.indices_near finds them: every point within reach and perhaps a few
- * just beyond (the caller applies its own test). */
-static void indices_near(const Loop *L, Py_ssize_t i, double reach, Py_ssize_t ranges[3][2])
-{
-    const double *s = L->s;
-    Py_ssize_t n = L->n;
-    double lo_s = s[i] - reach - 1.0, hi_s = s[i] + reach + 1.0;
-    ranges[0][0] = ranges[0][1] = ranges[1][0] = 0;
-    ranges[1][1] = ranges[2][0] = ranges[2][1] = n;
-    if (!(hi_s - lo_s >= L->total)) {
-        ranges[1][0] = search(s, n, lo_s, 0);
-        ranges[1][1] = search(s, n, hi_s, 0);
-        ranges[0][1] = hi_s > L->total ? search(s, n, hi_s - L->total, 1) : 0; /* wrapped past the end */
-        ranges[2][0] = lo_s < 0 ? search(s, n, lo_s + L->total, 0) : n;           /* wrapped before the start */
-    }
-}
-
-/* The points of the loop within arc length reach of point i (arclength.indices_near, then the exact
+/* The points of the loop within arc length reach of point i (loop_window, then the exact
  * test): their indices (ascending) in L->near and signed arc lengths from i in L->d; returns the count. */
 static Py_ssize_t within(Loop *L, Py_ssize_t i, double reach)
 {
     const double *s = L->s;
-    Py_ssize_t n = L->n, m = 0, ranges[3][2];
     double half = 0.5 * L->total;
-    indices_near(L, i, reach, ranges);
-    for (int r = 0; r < 3; r++)
-        for (Py_ssize_t k = ranges[r][0]; k < ranges[r][1] && m < n; k++) {
-            double d = small_mod(s[k] - s[i] + half, L->total) - half;
-            if (fabs(d) <= reach) {
-                L->near[m] = k;
-                L->d[m++] = d;
-            }
+    Py_ssize_t near = loop_window(s, L->n, L->total, i, reach, L->near), m = 0;
+    for (Py_ssize_t k = 0; k < near; k++) {
+        double d = small_mod(s[L->near[k]] - s[i] + half, L->total) - half;
+        if (fabs(d) <= reach) {
+            L->near[m] = L->near[k];
+            L->d[m++] = d;
         }
+    }
     return m;
 }
 
@@ -453,12 +372,10 @@ static Py_ssize_t candidates(Loop *L, const double *strength, double scale, doub
             if (close)
                 continue;
             out[taken++] = q;
-            Py_ssize_t ranges[3][2];
-            indices_near(L, q, scale, ranges); /* a window round q, not the whole loop */
-            for (int r = 0; r < 3; r++)
-                for (Py_ssize_t k = ranges[r][0]; k < ranges[r][1]; k++)
-                    if (loop_distance(L, k, q) < scale)
-                        blocked[k] = 1;
+            Py_ssize_t near = loop_window(L->s, n, L->total, q, scale, L->order); /* not the whole loop */
+            for (Py_ssize_t k = 0; k < near; k++)
+                if (loop_distance(L, L->order[k], q) < scale)
+                    blocked[L->order[k]] = 1;
         }
     }
     return taken;
