@@ -1,11 +1,13 @@
-/* The rounds of the Sarfraz rational cubic fit (core.capture.rational_fit.fit_rational), in C: a fit runs
- * eight or more rounds of Newton projection and Levenberg-Marquardt steps on tens of points, where numpy's
- * per-call overhead was most of the cost.
+/* The rounds of the Sarfraz rational cubic fit (core.capture.rational_fit.fit_rational), in C: a fit runs a
+ * few rounds of Newton projection and Levenberg-Marquardt steps (each step a 4 to 6 unknown solve, often
+ * tried at several dampings) on tens of points, where numpy's per-call overhead was most of the cost.
  *
- * The arithmetic follows rational_fit's description (and the numpy it replaced) operation for operation where
- * that is known: element-wise products and quotients as written, numpy's pairwise sums (_small_fits.h), the
- * Bernstein combinations and the normal matrix as OpenBLAS's gemm/syrk kernels have them (one fused
- * multiply-add per term, in order). Compile with -ffp-contract=off (no fusing beyond what is written).
+ * The arithmetic follows the numpy it replaced operation for operation where that is known: element-wise
+ * products and quotients as written, numpy's pairwise sums (_small_fits.h), the Bernstein combinations and
+ * the normal matrix as OpenBLAS's gemm/syrk kernels have them (one fused multiply-add per term, in order).
+ * What is not reproduced (numpy's SIMD exp and power, LAPACK's LU, the gemv kernel's order for the
+ * gradient) moves results in the last bits only. Compile with -ffp-contract=off (no fusing beyond what is
+ * written).
  *
  * Arrays come in and go out through the buffer protocol (_buffers.h).
  */
@@ -223,7 +225,8 @@ static void jacobian(const Shape *s, const double ctrl[8], double v, double w, c
 }
 
 /* The normal equations of rows (r x m) and right-hand side b (r): a = rows^T rows as the syrk kernel sums it
- * (one fused multiply-add per row, in order), g = rows^T b in blocks of four rows as the gemv kernel does. */
+ * (one fused multiply-add per row, in order), g = rows^T b in fused blocks of four rows (the gemv kernel's
+ * blocking, though not always its order). */
 static void normal_equations(const double *rows, const double *b, Py_ssize_t r, int m,
                              double a[MAX_UNKNOWNS][MAX_UNKNOWNS], double *g)
 {

@@ -17,7 +17,7 @@ fight). A fit is kept only if the points are within the tolerance of the curve a
 tolerance of the points.
 
 GLIF output, font import and the editor's Trace panel try a rational fit on every span a cubic misses, each
-a dozen rounds on tens of points, so the rounds run in C (core/capture/_rational.c), where numpy's per-call
+a few rounds on tens of points, so the rounds run in C (core/capture/_rational.c), where numpy's per-call
 overhead, most of the cost on arrays this small, is gone; the arithmetic there follows the numpy it
 replaced (element-wise as written, numpy's pairwise sums, the BLAS kernels' fused sums), and a singular
 step or an input that is not finite gives None.
@@ -58,7 +58,8 @@ def fit_rational(
     Each round projects the points onto the curve and takes a damped Gauss-Newton step on the squared
     distances along the normals (the tangent distance of Wang, Pottmann and Liu 2006, with a small share of
     the tangential offset for stability): points are free to slide along the curve, so shape and
-    parameters do not fight each other as in plain point-distance minimisation.
+    parameters do not fight each other as in plain point-distance minimisation. The rounds run in
+    core/capture/_rational.c; the two-way error of the result is measured here (distances_to_polyline).
     """
     pts = np.ascontiguousarray(points, float).reshape(-1, 2)
     if len(pts) < 6:
