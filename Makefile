@@ -4,8 +4,11 @@ PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
-# Bytecode of the project's own sources, written once: an editable install gets none from pip, and with
-# PYTHONDONTWRITEBYTECODE set every command would compile core/ again (~60 ms of each start-up).
+# Bytecode of the project's own sources, rewritten when one changes: an editable install gets none from pip,
+# and with PYTHONDONTWRITEBYTECODE set every command would compile core/ again (~60 ms of each start-up;
+# one stale module costs every start-up its compile time).
+BYTECODE := $(VENV)/.bytecode
+SOURCES := $(shell find core app -name '*.py')
 COMPILE := $(BIN)/python -m compileall -q core app
 # Debian packages: gcc and the Python headers build the C inner loops; Qt's xcb platform plugin needs the
 # xcb-* libraries for a real window; Xvfb runs the window test; DejaVu and TeX Gyre are the real fonts of the round-trip tests; potrace is the tracing peer.
@@ -20,10 +23,13 @@ $(STAMP): pyproject.toml $(wildcard core/capture/_*.[ch])
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/pip install -q --upgrade pip
 	$(BIN)/pip install -q -e '.[dev]'
-	$(COMPILE)
 	touch $(STAMP)
 
-venv: $(STAMP)
+$(BYTECODE): $(STAMP) $(SOURCES)
+	$(COMPILE)
+	touch $(BYTECODE)
+
+venv: $(BYTECODE)
 
 deps:
 	@missing=$$(for p in $(DEBS); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
@@ -36,18 +42,17 @@ deps:
 	  fi; \
 	fi
 
-run: deps $(STAMP)
+run: deps $(BYTECODE)
 	$(BIN)/glyphsmith resources/Sample.ufo
 
-test: deps $(STAMP)
+test: deps $(BYTECODE)
 	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q -p no:cacheprovider
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
 
-bench: $(STAMP)
+bench: $(BYTECODE)
 	$(BIN)/pip install -q -e '.[dev,bench]'
-	$(COMPILE)
 	for f in bench/bench_*.py; do echo "== $$f"; $(BIN)/python $$f || exit 1; done
 
 clean:
