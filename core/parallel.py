@@ -91,7 +91,8 @@ def interrupts_held():
 
 class _Worker:
     """A forked worker: its process id, the pipe the parent writes item numbers to and the one it reads
-    results from."""
+    results from. Made with SIGINT held (``interrupts_held``), so that the worker starts with it blocked
+    and the parent records the worker before a Ctrl-C can stop it."""
 
     def __init__(self, func, items, others: list[_Worker]) -> None:
         task_r, self.tasks = os.pipe()
@@ -99,8 +100,7 @@ class _Worker:
         for stream in (sys.stdout, sys.stderr):  # what is buffered is written once, not once per process
             if stream is not None:
                 stream.flush()
-        with interrupts_held():  # the worker starts with SIGINT blocked; the parent records it before Ctrl-C
-            self.pid = os.fork()
+        self.pid = os.fork()
         if self.pid == 0:
             try:  # the worker keeps only its own two ends: a parent that dies then closes every pipe
                 for fd in (self.tasks, self.results, *(fd for w in others for fd in (w.tasks, w.results))):
@@ -139,8 +139,9 @@ def ordered_map(
     ready = select.poll()
 
     def start() -> _Worker:
-        worker = _Worker(func, items, list(workers.values()))
-        workers[worker.results] = worker
+        with interrupts_held():  # recorded before a Ctrl-C, so that the ``finally`` below stops it
+            worker = _Worker(func, items, list(workers.values()))
+            workers[worker.results] = worker
         ready.register(worker.results, select.POLLIN)
         return worker
 
