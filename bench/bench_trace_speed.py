@@ -5,8 +5,8 @@ as the trace benchmark renders them), per font and pooled over both (124 glyphs)
 and median over glyphs of the whole pipeline and of each stage (load from an array, binarize, boundary,
 corners, fit + structure, SVG text), in CPU time of this process (the machine may be shared), and the per-file
 I/O a batch adds (reading and decoding the PNG, writing the SVG through a temporary sibling). Then the
-command's start-up, paid once per command (the interpreter, numpy, OpenCV, then argparse and glyphsmith's
-modules: ``glyphsmith trace`` on one blank image), and the batch as the trace benchmark runs it, one
+command's start-up, paid once per command (the interpreter, numpy, OpenCV, glyphsmith's modules, then the
+whole command: ``glyphsmith trace`` on one blank image), and the batch as the trace benchmark runs it, one
 ``glyphsmith trace`` command per font for its 62 PNGs, with ``--jobs 1`` and with the default worker count:
 wall and CPU (user + system of the command and its workers) ms per glyph, fastest of three runs, and the same
 workers pinned to one CPU. Last, the batch's CPU taken apart: pipeline + per-file I/O + start-up + the rest,
@@ -41,6 +41,8 @@ from core.commands.trace import write_atomic
 FONTS = [("DejaVu Sans", "DejaVuSans.ttf"), ("DejaVu Serif Italic", "DejaVuSerif-Italic.ttf")]
 FONT_DIRS = ["/usr/share/fonts/truetype/dejavu", "/usr/share/fonts/dejavu", "/usr/local/share/fonts"]
 PPEM = 150
+# what ``glyphsmith trace`` imports before it traces (app.main, the subcommand, then its pipeline)
+MODULES = "app.main, core.commands.trace, core.capture.trace, core.capture.svg"
 
 
 def render_glyphs(ppem: int, font: str = "DejaVuSans.ttf", aa: bool = False) -> list[np.ndarray]:
@@ -182,7 +184,8 @@ def start_up(tmp: str, repeat: int = 7) -> float:
         ("interpreter", [sys.executable, "-c", "pass"]),
         ("+ numpy", [sys.executable, "-c", quick.format("import numpy")]),
         ("+ OpenCV", [sys.executable, "-c", quick.format("import numpy, cv2")]),
-        ("+ argparse, glyphsmith (the whole command)", [glyphsmith, "trace", blank, "--out-dir", tmp]),
+        ("+ glyphsmith's modules", [sys.executable, "-c", quick.format(f"import numpy, cv2, {MODULES}")]),
+        ("+ the command (argparse, one blank image)", [glyphsmith, "trace", blank, "--out-dir", tmp]),
     ]
     print(f"start-up, once per command (fastest of {repeat} runs, CPU ms; one blank image for the command):")
     previous = 0.0
