@@ -1,5 +1,7 @@
-/* Inner loops of corner refinement (core.capture.fit: corner_meet, place_corner), in C: every corner of every
- * glyph runs them on a few tens of points, where numpy's per-call overhead is most of the cost.
+/* Inner loops of stage 5's nodes and spans (core.capture.fit), in C: a corner's straight arms and where they
+ * meet (corner_meet), its hold to the pixel centres (place_corner), the extrema along a run and where they
+ * peak (run_extrema, extremum_position), the points of each span. Every corner and every span of every glyph
+ * runs them on a few tens of points, where numpy's per-call overhead was most of the cost.
  *
  * Arrays come in through the buffer protocol (_buffers.h); results go into buffers the caller allocated.
  */
@@ -572,7 +574,7 @@ static PyMethodDef methods[] = {
     {NULL, NULL, 0, NULL},
 };
 
-static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_corner", "Inner loops of corner refinement.", -1,
+static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_corner", "Inner loops of stage 5's nodes and spans.", -1,
                                     methods};
 
 PyMODINIT_FUNC PyInit__corner(void) { return PyModule_Create(&module); }
