@@ -1,5 +1,6 @@
-/* The inner loop of the conic-arc fit (core.capture.conic_fit.fit_conic_weight), in C: the weight search asks
- * for the deviation of tens of candidate arcs from the same points, each measured against 129 vertices.
+/* The circle and conic-arc fits (core.capture.conic_fit), in C: the conic weight search asks for the deviation
+ * of tens of candidate arcs from the same points, each measured against 129 vertices; every boundary without
+ * corners is tried as a circle, six least-squares solves over its points.
  *
  * Arrays come in through the buffer protocol (_buffers.h); results go into buffers the caller allocated.
  */
@@ -83,14 +84,140 @@ static PyObject *py_max_deviations(PyObject *self, PyObject *args)
     Py_RETURN_NONE;
 }
 
+/* Solves the 3 x 3 system a x = b by elimination with partial pivoting; returns -1 where a is (nearly)
+ * singular. a and b are overwritten. */
+static int solve3(double a[3][3], double b[3], double x[3])
+{
+    double big = 0.0;
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            big = fabs(a[r][c]) > big ? fabs(a[r][c]) : big;
+    if (!(big > 0) || !isfinite(big))
+        return -1;
+    for (int k = 0; k < 3; k++) {
+        int pivot = k;
+        for (int r = k + 1; r < 3; r++)
+            if (fabs(a[r][k]) > fabs(a[pivot][k]))
+                pivot = r;
+        if (!(fabs(a[pivot][k]) > 1e-12 * big))
+            return -1;
+        for (int c = 0; c < 3; c++) {
+            double t = a[k][c];
+            a[k][c] = a[pivot][c];
+            a[pivot][c] = t;
+        }
+        double t = b[k];
+        b[k] = b[pivot];
+        b[pivot] = t;
+        for (int r = k + 1; r < 3; r++) {
+            double f = a[r][k] / a[k][k];
+            for (int c = k; c < 3; c++)
+                a[r][c] -= f * a[k][c];
+            b[r] -= f * b[k];
+        }
+    }
+    for (int k = 2; k >= 0; k--) {
+        double t = b[k];
+        for (int c = k + 1; c < 3; c++)
+            t -= a[k][c] * x[c];
+        x[k] = t / a[k][k];
+    }
+    return 0;
+}
+
+/* The least-squares circle of n points: Kasa's algebraic fit (|p|^2 = 2 c.p + r^2 - |c|^2, linear in c and
+ * that constant), refined by five Gauss-Newton steps on sum (|p - c| - r)^2, each through its 3 x 3 normal
+ * equations, in coordinates about the points' mean. Fills out with the centre, radius and the largest
+ * deviation |p - c| - r; returns -1 where no circle fits (fewer than 8 points, points not finite, a system
+ * without a single solution, a point at the centre). */
+static int fit_circle(const double *pts, Py_ssize_t n, double out[4])
+{
+    if (n < 8)
+        return -1;
+    double mx = 0.0, my = 0.0;
+    for (Py_ssize_t i = 0; i < n; i++) {
+        if (!isfinite(pts[2 * i]) || !isfinite(pts[2 * i + 1]))
+            return -1;
+        mx += pts[2 * i];
+        my += pts[2 * i + 1];
+    }
+    mx /= (double)n;
+    my /= (double)n;
+    double a[3][3] = {{0}}, b[3] = {0}, sol[3];
+    for (Py_ssize_t i = 0; i < n; i++) {
+        double x = pts[2 * i] - mx, y = pts[2 * i + 1] - my, row[3] = {2 * x, 2 * y, 1.0}, rhs = x * x + y * y;
+        for (int r = 0; r < 3; r++) {
+            for (int c = 0; c < 3; c++)
+                a[r][c] += row[r] * row[c];
+            b[r] += row[r] * rhs;
+        }
+    }
+    if (solve3(a, b, sol) < 0)
+        return -1;
+    double cx = sol[0], cy = sol[1], r2 = sol[2] + cx * cx + cy * cy;
+    if (!(r2 > 0))
+        return -1;
+    double rad = sqrt(r2);
+    for (int round = 0; round < 5; round++) {
+        double jj[3][3] = {{0}}, jr[3] = {0}, step[3];
+        for (Py_ssize_t i = 0; i < n; i++) {
+            double dx = pts[2 * i] - mx - cx, dy = pts[2 * i + 1] - my - cy, dist = hypot(dx, dy);
+            if (!(dist >= 1e-9))
+                return -1;
+            double row[3] = {-dx / dist, -dy / dist, -1.0}, res = dist - rad;
+            for (int r = 0; r < 3; r++) {
+                for (int c = 0; c < 3; c++)
+                    jj[r][c] += row[r] * row[c];
+                jr[r] -= row[r] * res;
+            }
+        }
+        if (solve3(jj, jr, step) < 0)
+            return -1;
+        cx += step[0];
+        cy += step[1];
+        rad += step[2];
+    }
+    double dev = 0.0;
+    for (Py_ssize_t i = 0; i < n; i++) {
+        double d = fabs(hypot(pts[2 * i] - mx - cx, pts[2 * i + 1] - my - cy) - rad);
+        dev = d > dev || isnan(d) ? d : dev;
+    }
+    out[0] = cx + mx;
+    out[1] = cy + my;
+    out[2] = rad;
+    out[3] = dev;
+    return isfinite(dev) ? 0 : -1;
+}
+
+static PyObject *py_fit_circle(PyObject *self, PyObject *args)
+{
+    PyObject *pts_obj, *out_obj;
+    Py_ssize_t n;
+    if (!PyArg_ParseTuple(args, "OnO", &pts_obj, &n, &out_obj))
+        return NULL;
+    Py_buffer v[2];
+    if (get_doubles(pts_obj, &v[0], 2 * n, 0, "points") < 0)
+        return NULL;
+    if (get_doubles(out_obj, &v[1], 4, 1, "out") < 0) {
+        release_all(v, 1);
+        return NULL;
+    }
+    int found = fit_circle(v[0].buf, n, v[1].buf) == 0;
+    release_all(v, 2);
+    return PyBool_FromLong(found);
+}
+
 static PyMethodDef methods[] = {
     {"max_deviations", py_max_deviations, METH_VARARGS,
      "max_deviations(points, n, p0, apex, p2, weights, k, out): the largest distance of the points to the conic "
      "arc of each of the k weights (to its 129 vertices)"},
+    {"fit_circle", py_fit_circle, METH_VARARGS,
+     "fit_circle(points, n, out) -> bool: the least-squares circle's centre, radius and largest deviation into "
+     "out, False where none fits"},
     {NULL, NULL, 0, NULL},
 };
 
-static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_conic", "The inner loop of the conic-arc fit.", -1,
+static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_conic", "Circle and conic-arc fits.", -1,
                                     methods};
 
 PyMODINIT_FUNC PyInit__conic(void) { return PyModule_Create(&module); }

@@ -15,31 +15,13 @@ SQRT_HALF = 0.5**0.5
 
 
 def fit_circle(points: np.ndarray) -> tuple[np.ndarray, float, float] | None:
-    """Least-squares circle (Kasa's algebraic fit, refined by Gauss-Newton): centre, radius, max deviation."""
-    p = np.asarray(points, float)
-    if len(p) < 8:
+    """Least-squares circle (Kasa's algebraic fit, refined by Gauss-Newton): centre, radius, max deviation;
+    None for fewer than 8 points, points not finite, or points no single circle fits (_conic.fit_circle)."""
+    p = np.ascontiguousarray(points, float)
+    out = np.empty(4)
+    if not _conic.fit_circle(p, len(p), out):
         return None
-    a = np.column_stack([2 * p, np.ones(len(p))])
-    b = (p**2).sum(axis=1)
-    sol, *_ = np.linalg.lstsq(a, b, rcond=None)
-    c = sol[:2]
-    r2 = sol[2] + c @ c
-    if r2 <= 0:
-        return None
-    r = float(np.sqrt(r2))
-    for _ in range(5):  # geometric refinement: minimise sum (|p - c| - r)^2
-        d = p - c
-        dist = np.hypot(*d.T)
-        if np.any(dist < 1e-9):
-            return None
-        u = d / dist[:, None]
-        jac = np.column_stack([-u, -np.ones(len(p))])
-        res = dist - r
-        step, *_ = np.linalg.lstsq(jac, -res, rcond=None)
-        c = c + step[:2]
-        r = r + float(step[2])
-    dev = float(np.abs(np.hypot(*(p - c).T) - r).max())
-    return c, r, dev
+    return out[:2], float(out[2]), float(out[3])
 
 
 def circle_nodes(centre: np.ndarray, radius: float) -> list[tuple[np.ndarray, np.ndarray]]:

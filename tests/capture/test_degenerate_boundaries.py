@@ -1,5 +1,5 @@
-"""Boundaries too short or too broken for a corner's arms (core.capture.fit, its C loops in _corner.c)
-still give an outline through their corners, never a crash."""
+"""Boundaries too short or too broken for a corner's arms or a circle (core.capture.fit and its C loops)
+still give an outline, never a crash or a hang."""
 
 import numpy as np
 import pytest
@@ -26,7 +26,21 @@ def _square() -> np.ndarray:
     ],
     ids=["square", "corners only", "a NaN point"],
 )
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")
 def test_a_square_stays_four_lines_through_its_corners(points, corners):
     pieces = fit_boundary(points, np.array(corners), SETTINGS)
     assert [p.kind for p in pieces] == ["line"] * 4
     assert np.array_equal([p.start for p in pieces], _square()[[0, 9, 18, 27]])
+
+
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")  # numpy's, on the corrupt point
+@pytest.mark.parametrize("bad", [None, np.inf, np.nan], ids=["clean", "inf", "NaN"])
+def test_a_circle_with_a_corrupt_point_is_no_circle(bad):
+    """A disc's boundary becomes four circular arcs; with a point that is not finite it is fitted as any
+    other loop (LAPACK's least squares hung on it, or failed)."""
+    t = np.linspace(0.0, 2.0 * np.pi, 60, endpoint=False)
+    points = np.column_stack([30.0 + 12.0 * np.cos(t), 30.0 + 12.0 * np.sin(t)])
+    if bad is not None:
+        points[7] = bad
+    kinds = [p.kind for p in fit_boundary(points, np.array([], int), SETTINGS)]
+    assert (kinds == ["conic"] * 4) == (bad is None)
