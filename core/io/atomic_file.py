@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import itertools
 import os
+import stat
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -20,17 +21,21 @@ def _sibling(path: str | os.PathLike) -> Iterator[tuple[int, str]]:
     """An open descriptor and the name of a new temporary file next to ``path``; on success the file
     replaces ``path``, on error it is removed.
 
-    The temp file lives in the same directory so ``os.replace`` is an atomic rename on one file system.
+    The temp file lives in the same directory so ``os.replace`` is an atomic rename on one file system. The
+    result has the permissions a plain ``open`` would give it: a new file those the umask allows, a replaced
+    one its own.
     """
     target = Path(path)
     while True:  # a name no other process or call uses; O_EXCL passes over one a killed process left
         tmp = str(target.with_name(f".{target.name}.{os.getpid()}-{next(_serial)}.tmp"))
         try:
-            fd = os.open(tmp, _FLAGS, 0o600)
+            fd = os.open(tmp, _FLAGS, 0o666)
             break
         except FileExistsError:
             continue
     try:
+        with contextlib.suppress(FileNotFoundError):
+            os.chmod(tmp, stat.S_IMODE(os.stat(target).st_mode))
         yield fd, tmp
         os.replace(tmp, target)
     except BaseException:
