@@ -8,7 +8,6 @@ has one column per coordinate (and more for superposed solutions).
 from __future__ import annotations
 
 import numpy as np
-from scipy.linalg import solve_banded
 
 
 def _check(x: np.ndarray) -> np.ndarray:
@@ -28,6 +27,8 @@ def solve_tridiagonal(lower: np.ndarray, diag: np.ndarray, upper: np.ndarray, rh
     ab[1] = diag
     ab[2, :-1] = lower[1:]
     ab[2, -1] = 0.0
+    from scipy.linalg import solve_banded  # here: importing scipy.linalg costs ~0.15 s of every command
+
     try:
         x = solve_banded((1, 1), ab, rhs, check_finite=False)
     except np.linalg.LinAlgError as exc:
