@@ -267,9 +267,9 @@ def corner_room(s: np.ndarray, total: float, corners: np.ndarray) -> list[tuple[
     """Arc length from each corner (indices ascending) back to the previous one and on to the next."""
     if len(corners) < 2:
         return [(np.inf, np.inf)] * len(corners)
-    at = s[np.asarray(corners, int)]
-    gap = np.mod(np.roll(at, -1) - at, total)  # corner k to corner k+1
-    return [(float(gap[k - 1]), float(gap[k])) for k in range(len(at))]
+    at = s[np.asarray(corners, int)].tolist()
+    gap = [(at[(k + 1) % len(at)] - a) % total for k, a in enumerate(at)]  # corner k to corner k+1
+    return [(gap[k - 1], gap[k]) for k in range(len(at))]
 
 
 def _tangent_at(pts: np.ndarray, s: np.ndarray, total: float, i: int, h: float) -> np.ndarray:
