@@ -1,14 +1,26 @@
 """The ``glyphsmith`` command: headless subcommands go to core.cli, anything else opens the editor."""
 
-from __future__ import annotations
-
-import argparse
-import atexit
 import os
+import signal
 import sys
 
-import core
-from core import cli
+
+def _interrupted_while_starting(signum, frame) -> None:
+    """Ctrl-C before the command has started: one line and status 130, as core.cli gives later, not a
+    traceback through the imports."""
+    os.write(2, b"glyphsmith: interrupted\n")
+    os._exit(130)
+
+
+_sigint = signal.signal(signal.SIGINT, _interrupted_while_starting)
+
+import argparse  # noqa: E402
+import atexit  # noqa: E402
+
+import core  # noqa: E402
+from core import cli  # noqa: E402
+
+signal.signal(signal.SIGINT, _sigint)  # from here core.cli (or Qt) handles Ctrl-C
 
 
 def main(argv: list[str] | None = None) -> int:
