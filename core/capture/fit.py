@@ -268,7 +268,8 @@ def corner_room(s: np.ndarray, total: float, corners: np.ndarray) -> list[tuple[
     if len(corners) < 2:
         return [(np.inf, np.inf)] * len(corners)
     at = s[np.asarray(corners, int)].tolist()
-    gap = [(at[(k + 1) % len(at)] - a) % total for k, a in enumerate(at)]  # corner k to corner k+1
+    # corner k to corner k+1 (a loop of no length, all its points at one place, has no room: NaN, as np.mod)
+    gap = [(at[(k + 1) % len(at)] - a) % total if total else math.nan for k, a in enumerate(at)]
     return [(gap[k - 1], gap[k]) for k in range(len(at))]
 
 

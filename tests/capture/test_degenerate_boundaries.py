@@ -44,3 +44,11 @@ def test_a_circle_with_a_corrupt_point_is_no_circle(bad):
         points[7] = bad
     kinds = [p.kind for p in fit_boundary(points, np.array([], int), SETTINGS)]
     assert (kinds == ["conic"] * 4) == (bad is None)
+
+
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")
+def test_a_loop_of_no_length_is_lines_between_its_corners():
+    """Every point at one place (a speck the tracer kept): no room for an arm, lines between the corners."""
+    pieces = fit_boundary(np.full((10, 2), 3.5), np.array([0, 4]), SETTINGS)
+    assert [p.kind for p in pieces] == ["line", "line"]
+    assert all(np.array_equal(p.start, [3.5, 3.5]) for p in pieces)
