@@ -1,5 +1,6 @@
 /* The circle and conic-arc fits (core.capture.conic_fit), in C: the conic weight search asks for the deviation
- * of tens of candidate arcs from the same points, each measured against 129 vertices; every boundary without
+ * of tens of candidate arcs from the same points (a coarse scan, then golden-section steps), each measured
+ * against 129 vertices; every boundary without
  * corners is tried as a circle, six least-squares solves over its points.
  *
  * Arrays come in through the buffer protocol (_buffers.h); results go into buffers the caller allocated.
@@ -8,14 +9,15 @@
 
 #include <math.h>
 
-#define VERTICES 129 /* the arc as a polyline through t = k / 128, fine enough for a distance to its vertices */
+#define VERTICES 129 /* the arc as a polyline through t = k / 128 */
+#define COARSE_VERTICES 65 /* t = k / 64: enough to rank the coarse scan's weights */
 
 /* Vertices of the conic arc from p0 to p2 with apex a and weight w,
  * ((1-t)^2 p0 + 2 w t (1-t) a + t^2 p2) / ((1-t)^2 + 2 w t (1-t) + t^2). */
-static void conic_vertices(const double *p0, const double *a, const double *p2, double w, double *out)
+static void conic_vertices(const double *p0, const double *a, const double *p2, double w, double *out, int m)
 {
-    for (int k = 0; k < VERTICES; k++) {
-        double t = k / (double)(VERTICES - 1), s = 1.0 - t;
+    for (int k = 0; k < m; k++) {
+        double t = k / (double)(m - 1), s = 1.0 - t;
         double b0 = s * s, b1 = 2 * w * s * t, b2 = t * t;
         double den = b0 + b1 + b2;
         out[2 * k] = (b0 * p0[0] + b1 * a[0] + b2 * p2[0]) / den;
@@ -23,13 +25,26 @@ static void conic_vertices(const double *p0, const double *a, const double *p2, 
     }
 }
 
-/* The largest distance of the n points to their nearest vertex (0 for no points; NaN where any input is
- * not finite). A point whose distance to some vertex is already below the largest found so far cannot raise
- * it, so its search stops there; it starts at the vertex nearest the previous point (points in order along
- * the arc), which makes most searches a step or two. */
-static double max_vertex_distance(const double *pts, Py_ssize_t n, const double *vertices)
+/* Squared distance of (px, py) to the segment from vertex k to vertex k + 1. */
+static double segment_distance2(const double *v, int k, double px, double py)
 {
-    for (int k = 0; k < 2 * VERTICES; k++)
+    double ax = v[2 * k], ay = v[2 * k + 1], ex = v[2 * k + 2] - ax, ey = v[2 * k + 3] - ay;
+    double ll = ex * ex + ey * ey, wx = px - ax, wy = py - ay;
+    double u = ll > 0 ? (wx * ex + wy * ey) / ll : 0.0;
+    u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
+    double dx = wx - u * ex, dy = wy - u * ey;
+    return dx * dx + dy * dy;
+}
+
+/* The largest distance of the n points to the open polyline through the m vertices (0 for no points; NaN
+ * where any input is not finite). Each point's nearest vertex is found first, then its distance to the two
+ * edges at that vertex (the polyline is dense, so the nearest edge is one of them). A point already nearer
+ * some vertex than the largest distance found so far cannot raise it, so its search stops there; it starts
+ * at the vertex nearest the previous point (points in order along the arc), which makes most searches a step
+ * or two. */
+static double max_polyline_distance(const double *pts, Py_ssize_t n, const double *vertices, int m)
+{
+    for (int k = 0; k < 2 * m; k++)
         if (!isfinite(vertices[k]))
             return NAN;
     double worst = 0.0; /* squared */
@@ -40,8 +55,8 @@ static double max_vertex_distance(const double *pts, Py_ssize_t n, const double 
             return NAN;
         double best = INFINITY;
         int at = start;
-        for (int j = 0; j < VERTICES; j++) {
-            int k = (start + j) % VERTICES;
+        for (int j = 0; j < m; j++) {
+            int k = (start + j) % m;
             double dx = px - vertices[2 * k], dy = py - vertices[2 * k + 1];
             double d2 = dx * dx + dy * dy;
             if (d2 < best) {
@@ -52,36 +67,75 @@ static double max_vertex_distance(const double *pts, Py_ssize_t n, const double 
             }
         }
         start = at;
+        if (best <= worst)
+            continue;
+        if (at > 0) {
+            double d2 = segment_distance2(vertices, at - 1, px, py);
+            best = d2 < best ? d2 : best;
+        }
+        if (at + 1 < m) {
+            double d2 = segment_distance2(vertices, at, px, py);
+            best = d2 < best ? d2 : best;
+        }
         if (best > worst)
             worst = best;
     }
     return sqrt(worst);
 }
 
-static PyObject *py_max_deviations(PyObject *self, PyObject *args)
+static double deviation(const double *pts, Py_ssize_t n, const double *p0, const double *a, const double *p2, double w,
+                        int m)
 {
-    PyObject *pts_obj, *p0_obj, *apex_obj, *p2_obj, *w_obj, *out_obj;
+    double vertices[2 * VERTICES];
+    conic_vertices(p0, a, p2, w, vertices, m);
+    return max_polyline_distance(pts, n, vertices, m);
+}
+
+/* fit_weight(points, n, p0, apex, p2, coarse, k, tolerance) -> (weight, deviation) or None: the conic weight
+ * whose arc lies nearest the points (largest distance), from the best of the k coarse weights (ranked on 65
+ * vertices), refined by 12 golden-section steps within 15% of it (on 129). None where even that best is more than twice the tolerance off
+ * (refining does not gain that much) or not finite. */
+static PyObject *py_fit_weight(PyObject *self, PyObject *args)
+{
+    PyObject *pts_obj, *p0_obj, *apex_obj, *p2_obj, *w_obj;
     Py_ssize_t n, k;
-    if (!PyArg_ParseTuple(args, "OnOOOOnO", &pts_obj, &n, &p0_obj, &apex_obj, &p2_obj, &w_obj, &k, &out_obj))
+    double tol;
+    if (!PyArg_ParseTuple(args, "OnOOOOnd", &pts_obj, &n, &p0_obj, &apex_obj, &p2_obj, &w_obj, &k, &tol))
         return NULL;
-    Py_buffer v[6];
-    PyObject *objs[] = {pts_obj, p0_obj, apex_obj, p2_obj, w_obj, out_obj};
-    Py_ssize_t sizes[] = {2 * n, 2, 2, 2, k, k};
-    const char *names[] = {"points", "p0", "apex", "p2", "weights", "out"};
-    for (int b = 0; b < 6; b++) {
-        if (get_doubles(objs[b], &v[b], sizes[b], b == 5, names[b]) < 0) {
+    Py_buffer v[5];
+    PyObject *objs[] = {pts_obj, p0_obj, apex_obj, p2_obj, w_obj};
+    Py_ssize_t sizes[] = {2 * n, 2, 2, 2, k};
+    const char *names[] = {"points", "p0", "apex", "p2", "weights"};
+    for (int b = 0; b < 5; b++) {
+        if (get_doubles(objs[b], &v[b], sizes[b], 0, names[b]) < 0) {
             release_all(v, b);
             return NULL;
         }
     }
-    const double *w = v[4].buf;
-    double *out = v[5].buf, vertices[2 * VERTICES];
-    for (Py_ssize_t c = 0; c < k; c++) {
-        conic_vertices(v[1].buf, v[2].buf, v[3].buf, w[c], vertices);
-        out[c] = max_vertex_distance(v[0].buf, n, vertices);
+    const double *pts = v[0].buf, *p0 = v[1].buf, *a = v[2].buf, *p2 = v[3].buf, *coarse = v[4].buf;
+    double best = NAN, best_dev = INFINITY;
+    for (Py_ssize_t c = 0; c < k; c++) { /* the first of equal deviations, as a scan keeps */
+        double d = deviation(pts, n, p0, a, p2, coarse[c], COARSE_VERTICES);
+        if (d < best_dev) {
+            best_dev = d;
+            best = coarse[c];
+        }
     }
-    release_all(v, 6);
-    Py_RETURN_NONE;
+    if (!(deviation(pts, n, p0, a, p2, best, VERTICES) <= 2.0 * tol)) {
+        release_all(v, 5);
+        Py_RETURN_NONE;
+    }
+    double lo = best / 1.15, hi = best * 1.15;
+    for (int step = 0; step < 12; step++) {
+        double m1 = lo + 0.382 * (hi - lo), m2 = lo + 0.618 * (hi - lo);
+        if (deviation(pts, n, p0, a, p2, m1, VERTICES) < deviation(pts, n, p0, a, p2, m2, VERTICES))
+            hi = m2;
+        else
+            lo = m1;
+    }
+    double w = 0.5 * (lo + hi), dev = deviation(pts, n, p0, a, p2, w, VERTICES);
+    release_all(v, 5);
+    return Py_BuildValue("dd", w, dev);
 }
 
 /* Solves the 3 x 3 system a x = b by elimination with partial pivoting; returns -1 where a is (nearly)
@@ -208,9 +262,9 @@ static PyObject *py_fit_circle(PyObject *self, PyObject *args)
 }
 
 static PyMethodDef methods[] = {
-    {"max_deviations", py_max_deviations, METH_VARARGS,
-     "max_deviations(points, n, p0, apex, p2, weights, k, out): the largest distance of the points to the conic "
-     "arc of each of the k weights (to its 129 vertices)"},
+    {"fit_weight", py_fit_weight, METH_VARARGS,
+     "fit_weight(points, n, p0, apex, p2, coarse, k, tolerance) -> (weight, deviation) or None: the conic arc "
+     "nearest the points"},
     {"fit_circle", py_fit_circle, METH_VARARGS,
      "fit_circle(points, n, out) -> bool: the least-squares circle's centre, radius and largest deviation into "
      "out, False where none fits"},

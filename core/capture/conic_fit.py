@@ -12,6 +12,9 @@ import numpy as np
 from core.capture import _conic
 
 SQRT_HALF = 0.5**0.5
+# the weights a conic fit scans before refining the best (flat hyperbola-like to sharp ellipse-like arcs;
+# a circular arc of up to 180 degrees has w = cos(theta / 2) in (0, 1])
+_COARSE_WEIGHTS = np.geomspace(0.1, 3.0, 25)
 
 
 def fit_circle(points: np.ndarray) -> tuple[np.ndarray, float, float] | None:
@@ -41,35 +44,28 @@ def circle_nodes(centre: np.ndarray, radius: float) -> list[tuple[np.ndarray, np
     return list(zip(nodes, apexes, strict=True))
 
 
-def fit_conic_weight(points, p0, p2, d0, d2) -> tuple[np.ndarray, float, float] | None:
+def fit_conic_weight(
+    points, p0, p2, d0, d2, tolerance: float = np.inf
+) -> tuple[np.ndarray, float, float] | None:
     """Best conic from p0 (tangent d0) to p2 (arriving along d2): (apex, max deviation, weight), or None
-    when the tangents do not meet in front of both ends."""
+    when the tangents do not meet in front of both ends, or when even the best of a coarse scan of weights
+    is more than twice ``tolerance`` off (refining the weight does not gain that much). The deviation is the
+    largest distance of the points to the arc (to a polyline through 129 of its points); the weight is
+    refined by golden-section steps within 15% of the best coarse one (_conic.fit_weight)."""
     p0, p2 = np.ascontiguousarray(p0, float), np.ascontiguousarray(p2, float)
     cross = d0[0] * d2[1] - d0[1] * d2[0]
     if abs(cross) < 1e-3:
         return None
     w_ = p2 - p0
+    # the apex p0 + t0 d0 = p2 - t2 d2: ahead of p0 along its tangent and behind p2 along the way it arrives
     t0 = (w_[0] * d2[1] - w_[1] * d2[0]) / cross
-    t2 = (w_[0] * d0[1] - w_[1] * d0[0]) / cross
+    t2 = -(w_[0] * d0[1] - w_[1] * d0[0]) / cross
     if t0 <= 0 or t2 <= 0:
         return None
-    apex = p0 + t0 * d0
+    apex = p0 + t0 * np.asarray(d0, float)
     pts = np.ascontiguousarray(points, float)
-
-    def deviations(weights) -> np.ndarray:
-        # max distance of the points to the conic of each weight, measured to its vertices at t = k / 128
-        # (fine enough at 129; _conic.max_deviations)
-        w = np.asarray(weights, float)
-        out = np.empty(len(w))
-        _conic.max_deviations(pts, len(pts), p0, apex, p2, w, len(w), out)
-        return out
-
-    coarse = np.geomspace(0.1, 3.0, 25)
-    best = coarse[int(np.argmin(deviations(coarse)))]  # the first of equal deviations, as a scan keeps
-    lo, hi = best / 1.15, best * 1.15
-    for _ in range(12):  # golden-section refinement of the weight
-        m1, m2 = lo + 0.382 * (hi - lo), lo + 0.618 * (hi - lo)
-        e1, e2 = deviations([m1, m2])
-        lo, hi = (lo, m2) if e1 < e2 else (m1, hi)
-    w = 0.5 * (lo + hi)
-    return apex, float(deviations([w])[0]), float(w)
+    found = _conic.fit_weight(pts, len(pts), p0, apex, p2, _COARSE_WEIGHTS, len(_COARSE_WEIGHTS), tolerance)
+    if found is None:
+        return None
+    w, deviation = found
+    return apex, deviation, w

@@ -353,8 +353,10 @@ def fit_span(
         return [Piece("cubic", p0, [h1, h2], {}, smooth_start)]
     fit = fit_cubic(pts, p0, p3, d0, d3, settings.newton_rounds, tol, crossing_axes(pts) if along else None)
     if fit.error > tol and settings.conics and d0 is not None and d3 is not None:
-        conic = fit_conic_weight(pts, p0, p3, d0, d3)  # an arc may cover what a cubic cannot
-        if conic is not None and conic[1] <= tol:
+        # an arc may cover what a cubic cannot; judged by its plain distance to the points (the conic fit
+        # does not measure along crossing axes), so at the perpendicular tolerance
+        conic = fit_conic_weight(pts, p0, p3, d0, d3, settings.tolerance)
+        if conic is not None and conic[1] <= settings.tolerance:
             apex, _, w = conic
             return [Piece("conic", p0, [apex], {"weight": w}, smooth_start)]
     if fit.error > tol and settings.rational:
