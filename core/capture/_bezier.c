@@ -4,6 +4,7 @@
  * Arrays come in and go out through the buffer protocol (_buffers.h).
  */
 #include "_buffers.h"
+#include "_segment.h"
 #include <math.h>
 #include <stdlib.h>
 
@@ -14,12 +15,9 @@ static void polyline_distances(const double *poly, Py_ssize_t m, const double *p
     for (Py_ssize_t i = 0; i < n; i++) {
         double px = pts[2 * i], py = pts[2 * i + 1], best = INFINITY;
         for (Py_ssize_t k = 0; k + 1 < m; k++) {
-            double ax = poly[2 * k], ay = poly[2 * k + 1];
-            double ex = poly[2 * k + 2] - ax, ey = poly[2 * k + 3] - ay;
-            double ll = ex * ex + ey * ey, wx = px - ax, wy = py - ay;
-            double u = (wx * ex + wy * ey) / (ll > 1e-12 ? ll : 1e-12);
-            u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
-            double d = hypot(wx - u * ex, wy - u * ey);
+            double ax = poly[2 * k], ay = poly[2 * k + 1], dx, dy;
+            segment_offset(ax, ay, poly[2 * k + 2] - ax, poly[2 * k + 3] - ay, px, py, &dx, &dy);
+            double d = hypot(dx, dy);
             if (d < best)
                 best = d;
         }
@@ -338,6 +336,7 @@ static void dense_polyline(const double *ctrl, int m, double *poly)
     }
 }
 
+/* the bounds qsort's comparator reads (qsort passes it no context; the GIL keeps one caller at a time) */
 static const double *sort_bound;
 
 static int by_falling_bound(const void *a, const void *b)

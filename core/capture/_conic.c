@@ -6,6 +6,7 @@
  * Arrays come in through the buffer protocol (_buffers.h); results go into buffers the caller allocated.
  */
 #include "_buffers.h"
+#include "_segment.h"
 
 #include <math.h>
 
@@ -28,11 +29,8 @@ static void conic_vertices(const double *p0, const double *a, const double *p2, 
 /* Squared distance of (px, py) to the segment from vertex k to vertex k + 1. */
 static double segment_distance2(const double *v, int k, double px, double py)
 {
-    double ax = v[2 * k], ay = v[2 * k + 1], ex = v[2 * k + 2] - ax, ey = v[2 * k + 3] - ay;
-    double ll = ex * ex + ey * ey, wx = px - ax, wy = py - ay;
-    double u = ll > 0 ? (wx * ex + wy * ey) / ll : 0.0;
-    u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
-    double dx = wx - u * ex, dy = wy - u * ey;
+    double dx, dy;
+    segment_offset(v[2 * k], v[2 * k + 1], v[2 * k + 2] - v[2 * k], v[2 * k + 3] - v[2 * k + 1], px, py, &dx, &dy);
     return dx * dx + dy * dy;
 }
 

@@ -7,6 +7,7 @@
  */
 #include "_arclength.h"
 #include "_buffers.h"
+#include "_segment.h"
 #include "_small_fits.h"
 
 static inline double smaller(double a, double b) { return b < a ? b : a; } /* Python's min(a, b) */
@@ -214,15 +215,10 @@ static void centres_beside(const double *raw, Py_ssize_t n, Py_ssize_t i, double
  * screen, y down; -1 right). */
 static inline double edge_distance(const double *u, const double *v, const double *w, double *side)
 {
-    double ex = v[0] - u[0], ey = v[1] - u[1];
-    double ll = ex * ex + ey * ey;
-    ll = ll > 1e-12 ? ll : 1e-12;
-    double wx = w[0] - u[0], wy = w[1] - u[1];
-    double t = (wx * ex + wy * ey) / ll;
-    t = t < 0.0 ? 0.0 : t;
-    t = t > 1.0 ? 1.0 : t;
-    *side = -sign(ex * wy - ey * wx);
-    return hypot(wx - t * ex, wy - t * ey);
+    double ex = v[0] - u[0], ey = v[1] - u[1], dx, dy;
+    segment_offset(u[0], u[1], ex, ey, w[0], w[1], &dx, &dy);
+    *side = -sign(ex * (w[1] - u[1]) - ey * (w[0] - u[0]));
+    return hypot(dx, dy);
 }
 
 /* Does the path a -> c -> b keep the pixel centre w on its side (want +1: left of travel, the ink; -1: right,
