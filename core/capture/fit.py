@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from core.capture import _corner, _spans
+from core.capture import _corner
 from core.capture.arclength import cumulative_length, points_at
 from core.capture.bezier_fit import AXIS_FLOOR, distances_to_curve, fit_cubic
 from core.capture.boundary import polygon_area
@@ -312,7 +312,7 @@ def _line_fits(pts: np.ndarray, p0: np.ndarray, p3: np.ndarray, tol: float, alon
         return True
     pts = np.ascontiguousarray(pts, float)
     ends = (float(p0[0]), float(p0[1])), (float(p3[0]), float(p3[1]))
-    off = _spans.chord_offset(pts, len(pts), *ends, along_axes, AXIS_FLOOR)
+    off = _corner.chord_offset(pts, len(pts), *ends, along_axes, AXIS_FLOOR)
     return 0.0 <= off <= tol
 
 
